@@ -18,7 +18,9 @@ Choices where the paper is silent:
   the knowledge base only fills gaps;
 - if the argmax class cannot close on an object of that size (its d_vf range, from the
   virtual-finger model), the next most probable class that can is used, and the output says
-  so (``chosen_by``).
+  so (``chosen_by``);
+- before executing (``--simulate``), the robot checks the plan: the most probable class that
+  the trial planner predicts to hold on the believed object is executed (`checked`).
 """
 
 from __future__ import annotations
@@ -155,18 +157,45 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="simulation seed (default 0)")
 
 
-def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
-    """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in:
-    the hand-sizing dimensions, the stated mass if any (else the acquired object's), the
-    acquired shape, material and texture. Deterministic for a seed; failures are outcomes."""
-    from .sim import TrialSpec, run_trial
-
+def _believed_object(result: PlanResult) -> dict[str, Any]:
+    """The object the plan believes in: the hand-sizing dimensions, the stated mass if any
+    (else the acquired object's), the acquired shape, material and texture."""
     features = {**result.acquired.to_dict(), "name": result.match.get("name")}
     features.update(zip(("a_cm", "b_cm", "c_cm"), result.hand_dims_cm))
     if result.parsed.get("mass_g") and "mass_g" not in result.parsed.get("imputed", []):
         features["mass_g"] = result.parsed["mass_g"]
-    spec = TrialSpec.from_features(str(result.match.get("id")), features, result.grasp_class, seed=seed,
-                                   keep_trace=False)
+    return features
+
+
+def checked(result: PlanResult) -> PlanResult:
+    """The plan the robot executes: the most probable class that the trial planner predicts to
+    hold on the believed object (`graspkit.sim.feasibility.first_feasible`: pre-shape clear of
+    the object, a stable presentation, pads meeting it inside the friction cone), with its
+    closure; unchanged when that is already the planned class or when no class passes."""
+    from dataclasses import replace
+
+    from .hand import plan_closure
+    from .sim.feasibility import first_feasible
+
+    order = [CLASSES[i] for i in np.argsort(-result.probabilities, kind="stable")]
+    chosen, checks = first_feasible(order, _believed_object(result))
+    if chosen is None:
+        return replace(result, notes=(*result.notes, "the planner predicts no class to hold; executing "
+                                      f"{result.grasp_class} anyway"))
+    if chosen == result.grasp_class:
+        return result
+    skipped = "; ".join(f"{c.grasp_class}: {c.reason}" for c in checks[:-1])
+    return replace(result, grasp_class=chosen, chosen_by=f"rank {len(checks)} (planner check): {skipped}",
+                   trajectory=plan_closure(chosen, result.hand_dims_cm), trajectory_error=None)
+
+
+def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
+    """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in
+    (`_believed_object`). Deterministic for a seed; failures are outcomes."""
+    from .sim import TrialSpec, run_trial
+
+    spec = TrialSpec.from_features(str(result.match.get("id")), _believed_object(result), result.grasp_class,
+                                   seed=seed, keep_trace=False)
     out = run_trial(spec)
     return {"outcome": out.outcome, "success": out.success, "detail": out.detail, "seed": seed,
             "lift_cm": round(out.lift_cm, 3), "slip_cm": round(out.slip_cm, 3),
@@ -178,6 +207,7 @@ def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
 def _one(planner: Planner, text: str, args: argparse.Namespace) -> PlanResult:
     result = planner.plan(text)
     if args.simulate:
+        result = checked(result)
         result = PlanResult(**{**result.__dict__, "simulation": simulate(result, args.seed)})
     return result
 

@@ -34,18 +34,19 @@ class Row:
 
 
 ROWS: tuple[Row, ...] = (
-    Row("02_parse_evaluation", "r2_dims_stated", "parser: dimensions R² vs stated values (dev + test splits, used in development)", "–", "≥ 0.99"),
-    Row("02_parse_evaluation", "r2_mass_stated", "parser: mass R² vs stated values (dev + test splits, used in development)", "–", "≥ 0.99"),
-    Row("02_parse_evaluation", "material_accuracy_stated", "parser: material accuracy (dev + test splits, used in development)", "–", "≥ 95 %", True),
-    Row("02_parse_evaluation", "r2_dims_stated_holdout", "parser: dimensions R² vs stated, untouched holdout split", "–", "≥ 0.99"),
-    Row("02_parse_evaluation", "r2_mass_stated_holdout", "parser: mass R² vs stated, untouched holdout split", "–", "≥ 0.99"),
-    Row("02_parse_evaluation", "material_accuracy_stated_holdout", "parser: material accuracy, untouched holdout split",
+    Row("02_parse_evaluation", "r2_dims_stated", "parser: dimensions R² vs stated values (development splits)", "–", "≥ 0.99"),
+    Row("02_parse_evaluation", "r2_mass_stated", "parser: mass R² vs stated values (development splits)", "–", "≥ 0.99"),
+    Row("02_parse_evaluation", "material_accuracy_stated", "parser: material accuracy (development splits)", "–", "≥ 95 %", True),
+    Row("02_parse_evaluation", "r2_dims_stated_holdout", "parser: dimensions R² vs stated, blind holdout split", "–", "≥ 0.99"),
+    Row("02_parse_evaluation", "r2_mass_stated_holdout", "parser: mass R² vs stated, blind holdout split", "–", "≥ 0.99"),
+    Row("02_parse_evaluation", "material_accuracy_stated_holdout", "parser: material accuracy, blind holdout split",
         "–", "≥ 95 %", True),
     Row("02_parse_evaluation", "r2_dims_kb", "parser: dimensions R² vs KB values", "0.98"),
     Row("02_parse_evaluation", "r2_mass_kb", "parser: mass R² vs KB values", "0.87"),
     Row("02_parse_evaluation", "quantulum3_r2_dims_stated", "quantulum3 (peer): dimensions R² vs stated"),
     Row("03_knowledge_acquisition", "recall_top1/jpd", "recall top-1, JPD, parsed descriptions", "92 %", "≥ 95 %", True),
-    Row("03_knowledge_acquisition", "recall_top1/cosine", "recall top-1, cosine (best baseline)", "< JPD", "≤ JPD", True),
+    Row("03_knowledge_acquisition", "recall_top1_best_baseline",
+        "recall top-1, best baseline (Euclidean, Minkowski, cosine, K-D tree)", "< JPD", "≤ JPD", True),
     Row("03_knowledge_acquisition", "recall_top1/gower", "recall top-1, Gower (not in the paper)", "–", "≤ JPD", True),
     Row("03_knowledge_acquisition", "robustness/noise/jpd/0.1",
         "recall top-1, JPD, KB values with 10 % relative noise on the numbers", "92 %", "–", True),
@@ -63,8 +64,12 @@ ROWS: tuple[Row, ...] = (
     Row("07_robot_trials", "success_paper10", "simulated grasp success, the paper's 10 objects (argmax class)", "89 % (real robot)", "≥ 90 %", True),
     Row("07_robot_trials", "success_paper10_deployable",
         "the same, most probable class the hand can size (what `graspkit plan` runs)", "–", "≥ 90 %", True),
+    Row("07_robot_trials", "success_paper10_planned",
+        "the same, most probable class the planner predicts to hold (`graspkit plan --simulate`)", "–", "≥ 90 %", True),
     Row("07_robot_trials", "success_kb", "simulated grasp success, eligible KB objects", "–", "≥ 85 %", True),
     Row("07_robot_trials", "success_kb_deployable", "the same, most probable class the hand can size", "–", "≥ 85 %", True),
+    Row("07_robot_trials", "success_kb_planned", "the same, most probable class the planner predicts to hold", "–",
+        "≥ 85 %", True),
     Row("07_robot_trials", "success_fixed_grasp", "baseline: one fixed power grasp for all", "–", "≤ learned − 15 pts", True),
     Row("07_robot_trials", "success_random_feasible", "baseline: a random human-feasible grasp", "–", "–", True),
 )
@@ -73,6 +78,8 @@ ROWS: tuple[Row, ...] = (
 def lookup(data: dict[str, Any], key: str) -> Any:
     if key == "vf_fit_r2_min":
         return min(data["vf_fit_r2"].values())
+    if key == "recall_top1_best_baseline":  # the paper's four baselines (Gower has its own row)
+        return max(v for k, v in data["recall_top1"].items() if k not in ("jpd", "gower"))
     value: Any = data
     for part in key.split("/"):
         value = value[part]

@@ -175,8 +175,10 @@ def test_jpd_fast_path_equals_log_sum(nums, cats):
         with pytest.raises(NoUsableFeatureError):
             Matcher("jpd").fit(kb).distances(q)
         return
+    # the fast path multiplies in float32 (metrics.py): a product of up to 9 terms and its log
+    # carry a relative error of a few float32 epsilons (1.2e-7 each); 1e-5 is ~80 of them
     np.testing.assert_allclose(Matcher("jpd").fit(kb).distances(q),
-                               reference_distances("jpd", encode_frame(kb), encode(q)), rtol=2e-6, atol=1e-6)
+                               reference_distances("jpd", encode_frame(kb), encode(q)), rtol=1e-5, atol=1e-6)
 
 
 @pytest.mark.parametrize("metric", METRICS)

@@ -197,6 +197,11 @@ def test_json_keeps_small_values_positive():
     assert j["mass_g"] == pytest.approx(0.0000412345) and j["mass_g"] > 0 and j["a_cm"] == 0.0123457
 
 
+@pytest.mark.parametrize("text", ["1e400 1/2 cm", "1e400 and a half cm", "1e400 point five cm", "a 1e400 inch and a half box"])
+def test_an_infinite_number_with_a_fraction_tail_does_not_crash(text):
+    check_valid(text)  # int(inf) raised OverflowError
+
+
 @pytest.mark.parametrize("text", ["HUNDRED M", "hundred m", "thousand g long", "a million cm"])
 def test_number_words_without_a_value_do_not_crash(text):
     check_valid(text)  # found by the fuzz test: the tagger's CD with no readable value reached a chunk

@@ -3,10 +3,19 @@
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from nltk import RegexpParser
+from nltk.tree import Tree
 
-from graspkit.parse.chunking import NP_GRAMMAR, QUANT_GRAMMAR, CompiledGrammar, chunk_quantities
+from graspkit.parse.chunking import (
+    MAX_CHUNK_TOKENS,
+    NP_GRAMMAR,
+    QUANT_GRAMMAR,
+    Chunk,
+    CompiledGrammar,
+    chunk_quantities,
+    noun_phrases,
+)
 from graspkit.parse.quantities import annotate
-from graspkit.parse.tagging import mark_stop_words, tag_sentence, tokenize
+from graspkit.parse.tagging import Token, mark_stop_words, tag_sentence, tokenize
 
 TAGS = ["CD", "NNU", "NNM", "NNV", "XBY", "JJD", "NND", "IN", "DT", "EQ", "JJ", "NN", "NNS", "VBZ", ",", "."]
 _QUANT, _NP = CompiledGrammar(QUANT_GRAMMAR), CompiledGrammar(NP_GRAMMAR)
@@ -21,11 +30,47 @@ def test_same_trees_as_nltk(tags):
     assert _NP.parse(leaves) == _NP_NLTK.parse(leaves)
 
 
+_NP_TAGS = TAGS + ["STOP", "VBN", "VBG", "JJR", "FW", "NNP", "NNPS", "CD|NN", "NN|JJ"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.sampled_from(_NP_TAGS), max_size=40), st.sampled_from([3, 7, MAX_CHUNK_TOKENS]))
+def test_noun_phrases_equal_nltk_chunks(tags, window):
+    """The flat loop finds exactly RegexpParser's NP chunks, window by window."""
+    import graspkit.parse.chunking as chunking
+
+    tokens = [Token(str(i), str(i), i, i + 1, None, tag=("NN" if t == "STOP" else t), keep=t != "STOP")
+              for i, t in enumerate(tags)]
+    expected = []
+    for k in range(0, len(tags), window):
+        tree = _NP_NLTK.parse(list(enumerate(tags))[k:k + window])
+        expected += [[i for i, _ in st.leaves()] for st in tree if isinstance(st, Tree)]
+    saved, chunking.MAX_CHUNK_TOKENS = chunking.MAX_CHUNK_TOKENS, window
+    try:
+        assert noun_phrases(tokens) == expected
+    finally:
+        chunking.MAX_CHUNK_TOKENS = saved
+
+
+_CHINK_GRAMMAR = r"""
+NP: {<DT|JJ|NN|CD>+}
+    }<CD>{
+    <JJ>{}<NN>
+"""
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.sampled_from(["DT", "JJ", "NN", "CD", "VB", "IN"]), max_size=25))
+def test_grammars_with_chink_and_merge_rules_equal_nltk(tags):
+    leaves = list(enumerate(tags))
+    assert CompiledGrammar(_CHINK_GRAMMAR).parse(leaves) == RegexpParser(_CHINK_GRAMMAR).parse(leaves)
+
+
 def chunks(text):
     sent = annotate(_tagged(text))
     mark_stop_words(sent)
-    return [(node.label(), [sent[i].text for i, _ in node.leaves()])
-            for node in chunk_quantities(sent) if hasattr(node, "label")]
+    return [(node.label, [sent[i].text for i in node.leaves()])
+            for node in chunk_quantities(sent) if isinstance(node, Chunk)]
 
 
 def _tagged(text):

@@ -8,6 +8,7 @@ from graspkit.exceptions import DataValidationError
 from graspkit.kb import load_kb
 from graspkit.parse.evaluation import (
     DESCRIPTION_COLUMNS,
+    HELD_OUT_SPLIT,
     load_descriptions,
     material_confusion,
     ols_fit,
@@ -76,11 +77,12 @@ def test_quantulum_baseline():
     assert got["a_cm"] == pytest.approx(20) and got["b_cm"] == pytest.approx(10) and got["mass_g"] == pytest.approx(2000)
 
 
-def test_holdout_split_is_grouped_by_object(descriptions):
-    # the held-out split describes objects that no dev/test description mentions
-    holdout = descriptions[descriptions["split"] == "holdout"]
+@pytest.mark.parametrize("split", ["holdout1", "holdout2", HELD_OUT_SPLIT])
+def test_holdout_splits_are_grouped_by_object(descriptions, split):
+    # each held-out batch describes objects that no other description mentions
+    holdout = descriptions[descriptions["split"] == split]
     assert len(holdout) >= 40 and holdout["object_id"].is_unique
-    assert not set(holdout["object_id"]) & set(descriptions.loc[descriptions["split"] != "holdout", "object_id"])
+    assert not set(holdout["object_id"]) & set(descriptions.loc[descriptions["split"] != split, "object_id"])
 
 
 def test_unknown_split_names_the_cell(tmp_path):
@@ -88,5 +90,5 @@ def test_unknown_split_names_the_cell(tmp_path):
     row = dict.fromkeys(DESCRIPTION_COLUMNS, "")
     row.update(object_id="paper-calculator", text="a calculator", split="train", style="metric")
     pd.DataFrame([row]).to_csv(path, index=False)
-    with pytest.raises(DataValidationError, match=r"column 'split'.*dev, test, holdout"):
+    with pytest.raises(DataValidationError, match=r"column 'split'.*dev, test, holdout1, holdout2, holdout3"):
         load_descriptions(path)

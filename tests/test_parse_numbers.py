@@ -51,3 +51,7 @@ def test_fraction_token_and_midpoint():
     assert is_fraction_token("1/2") and is_fraction_token("½") and is_fraction_token("quarter")
     assert not is_fraction_token("2")
     assert midpoint(10, 12) == 11
+
+
+def test_an_infinite_number_takes_no_tail():
+    assert read_number(["1e400", "1/2", "cm"], 0) == (float("inf"), 1)

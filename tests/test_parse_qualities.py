@@ -69,3 +69,98 @@ def test_shape_cues():
     assert q("a Rubik's cube").cues.cube
     assert q("a bottle").cues.long_round and q("a bottle").cues.round
     assert not q("a box").cues.round
+
+
+# -- material rules (see the qualities module docstring); each case fails without its rule ------
+
+@pytest.mark.parametrize("text, material", [
+    ("a gold necklace, 45 cm long", "metal"),  # fuller metal lexicon
+    ("a platinum ring", "metal"),
+    ("a gold-plated pen", "metal"),  # "-plated" states the material like "-coated"
+    ("a carbon fiber rod", "other"),  # a two-word material with no one-word material in the text
+])
+def test_metal_lexicon_and_bigrams(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text, material", [
+    ("wire coat hanger, 16 inches wide", "metal"),  # modifier: the hanger is wire
+    ("a wire basket", "metal"),
+    ("a charging wire, 1 m long", None),  # head noun: a cable, its material unstated
+    ("an iron pan", "metal"),
+    ("a pan made of iron", "metal"),
+    ("steam iron, roughly 27 cm long", None),  # head noun: the appliance, not its material
+    ("a curling iron", None),
+])
+def test_iron_and_wire_are_materials_only_as_modifiers(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text, material", [
+    ("Silver duct tape, one roll", None),  # a colour
+    ("a sterling silver spoon", "metal"),
+    ("a spoon made of silver", "metal"),
+])
+def test_silver_is_a_colour_unless_stated_as_material(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text, material", [
+    ("Mini football, 14cm diameter, rubbery feel.", None),  # a feel, not a material
+    ("a plastic case with a metallic finish", "plastic"),
+    ("a glassy surface", None),
+])
+def test_resemblance_words_are_not_materials(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text, material", [
+    ("A bar of soap still in its paper wrapper", "paper"),  # the wrapper is what the hand touches
+    ("A bar of soap with a paper wrapper", "other"),  # not "in" it: the soap's own material wins
+    ("a bar of soap", "other"),  # a substance that is the object itself
+    ("pills in a plastic bottle", "plastic"),
+])
+def test_a_container_holding_the_object_gives_its_material(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text", [
+    "A claw hammer with a wooden handle and a steel head, about 1.5 lb.",
+    "A claw hammer with a steel head and a wooden handle",
+    "a knife with a plastic handle and a steel blade",
+])
+def test_main_part_material_wins_over_minor_part(text):
+    assert q(text).material == "metal"
+
+
+def test_material_in_the_name_wins_over_a_main_part():
+    assert q("a wooden spoon with a steel head").material == "wood"
+
+
+@pytest.mark.parametrize("text, material", [
+    ("a plastic toy made of wood", "wood"),  # "made" (lemma "make") introduces the material
+    ("An empty jam jar with a metal lid, made of glass", "glass"),
+    ("A steel water bottle with a cap made of plastic", "metal"),  # a part is made of it
+    ("A brush whose head is made of nylon, with a wooden handle", "plastic"),  # the main part
+])
+def test_made_of(text, material):
+    assert q(text).material == material
+
+
+@pytest.mark.parametrize("text, material, label", [
+    ("a little box made of card, 18 x 12.5 x 4 cm", "paper", "box"),
+    ("Plastic card, 8.5 cm x 5.4 cm", "plastic", "plastic card"),  # an object, and still a label
+    ("a playing card, 9 x 6 cm", None, "playing card"),
+])
+def test_card_is_a_material_only_when_stated_as_one(text, material, label):
+    got = q(text)
+    assert (got.material, got.label) == (material, label)
+
+
+@pytest.mark.parametrize("text, material", [
+    ("Running shorts in lightweight nylon, 45 cm long", "fabric"),
+    ("nylon webbing strap, 1 m", "fabric"),
+    ("a nylon spatula, 30 cm", "plastic"),
+])
+def test_nylon_is_fabric_in_textile_objects(text, material):
+    assert q(text).material == material

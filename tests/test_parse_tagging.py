@@ -4,6 +4,9 @@ import os
 import subprocess
 import sys
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from graspkit.parse.tagging import lemmatize, mark_stop_words, pos_tag, tag_sentence, tokenize
 
 
@@ -74,3 +77,32 @@ def test_no_nltk_data_needed(tmp_path):
     env = dict(os.environ, NLTK_DATA=str(tmp_path))
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
+
+
+_SOUP = ["15", "cm", "15cm", "x8x2", "6-inch", "3-hole", "-5", "5'", '3"', "approx.", "in.", "1½", "1,200", ".",
+         ";", "\n", " ", "  ", "It", "is", "can", "e.g.", "2.5e1", "über", "😀", "—", "(", ")"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.text(max_size=80) | st.lists(st.sampled_from(_SOUP), max_size=30).map("".join)
+       | st.lists(st.sampled_from(_SOUP), max_size=30).map(" ".join))
+def test_tokens_sit_where_their_text_is(text):
+    """tokenize finds each token by its text after the previous one: starts and ends must be exact."""
+    tokens = [t for s in tokenize(text) for t in s]
+    for t in tokens:
+        assert text[t.start:t.start + len(t.text)] == t.text, (t, text)
+    starts = [t.start for t in tokens]
+    assert starts == sorted(set(starts))
+    # every character but white space is in a token (hyphens between the parts of "6-inch" excepted)
+    covered = {k for t in tokens for k in range(t.start, t.end)}
+    assert all(k in covered for k, ch in enumerate(text) if not ch.isspace() and ch != "-"), text
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.sampled_from(["A", "scientific", "calculator", "with", "plastic", "body", "It", "can", "soup",
+                                 "stick", "handle", "weighs", "15", "cm", "The", "USB", "not", "be"]),
+                min_size=1, max_size=15))
+def test_pos_tag_equals_pattern_tagger_on_any_sentence(words):
+    from textblob.en.taggers import PatternTagger
+
+    assert pos_tag(words) == [tag for _, tag in PatternTagger().tag(" ".join(words), tokenize=False)]

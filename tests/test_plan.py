@@ -85,3 +85,13 @@ def test_preview_file_written(tmp_path):
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     assert out.stat().st_size > 10_000 and "three" in out.read_text()[:200_000].lower()
+
+
+def test_checked_plan_executes_a_class_the_planner_predicts_to_hold(planner):
+    from graspkit.plan import checked
+    from graspkit.sim.feasibility import check_grasp
+
+    result = checked(planner.plan(CALCULATOR))
+    assert check_grasp({**result.acquired.to_dict(), **dict(zip(("a_cm", "b_cm", "c_cm"), result.hand_dims_cm))},
+                       result.grasp_class).feasible
+    assert result.trajectory is not None and result.trajectory_error is None

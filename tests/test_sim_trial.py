@@ -78,3 +78,13 @@ def test_ar10_holds_a_paper_object():
     assert len(out.grasp_angles_rad) == 10 and len(out.object_in_hand) == 7
     assert 0.02 < out.object_in_hand[1] < 0.15  # in front of the palm (+y), between the fingers
     assert run_trial(spec).same_as(out)
+
+
+def test_leadscrew_ratchet_is_deterministic_and_keeps_the_grip(held):
+    """The non-back-drivable actuator option (TrialParams.back_drivable=False) holds what the
+    plain motors hold, and gives the same result for a seed."""
+    spec = block(params=TrialParams(back_drivable=False))
+    out = run_trial(spec)
+    assert out.outcome == "success", out.detail
+    assert run_trial(spec).same_as(out)
+    assert not out.same_as(held)  # it is a different actuator model, not a no-op

@@ -47,17 +47,21 @@ class BulletHand:
         for j, v in zip(*self._coupled(q)):
             p.resetJointState(self.body_id, j, v, 0.0, physicsClientId=self.client_id)
 
-    def drive(self, angles_rad, *, force_scale: float = 1.0, max_velocity_rad_s: float | None = None) -> None:
+    def drive(self, angles_rad, *, force_scale=1.0, max_velocity_rad_s: float | None = None) -> None:
         """Position-control targets for the 10 actuated joints; each DIP is targeted at the
         coupling of its PIP's *current* angle, like the real linkage. Call once per control
-        step (the coupling follows the PIP as it moves or stalls on contact)."""
+        step (the coupling follows the PIP as it moves or stalls on contact). ``force_scale``
+        scales the force limits: one number, or one per actuated channel (a DIP takes its PIP's)."""
         q = check_angles(angles_rad, clip=True)
         idx, val = list(self.actuated), [float(v) for v in q]
         current = self.joints()
+        scale = np.broadcast_to(np.asarray(force_scale, dtype=float), (len(idx),))
+        scales = list(scale)
         for dip, pip_channel in DIP_OF.items():
             idx.append(self.joint_index[dip])
             val.append(float(dip_angle(current[pip_channel])))
-        forces = [force_scale * EFFORT_NM["thumb" if i < 2 else "finger"] for i in range(len(idx))]
+            scales.append(scale[pip_channel])
+        forces = [s * EFFORT_NM["thumb" if i < 2 else "finger"] for i, s in enumerate(scales)]
         if max_velocity_rad_s is None:
             p.setJointMotorControlArray(self.body_id, idx, p.POSITION_CONTROL, targetPositions=val, forces=forces,
                                         physicsClientId=self.client_id)

@@ -15,6 +15,8 @@ categories and the label (qualities.py) -> DataImputation from knowledge-base pr
 
 from __future__ import annotations
 
+from operator import attrgetter
+
 from ..exceptions import ParseError
 from ..features import FEATURES, ObjectFeatures
 from .dimensions import assign_dimensions
@@ -28,6 +30,7 @@ from .tagging import MAX_CHARS, mark_stop_words, tag_sentence, tokenize
 __all__ = ["JSON_KEYS", "ParseResult", "Priors", "parse", "prepare", "warm_up"]
 
 _MAX_WARNINGS = 20
+_all_features = attrgetter(*FEATURES)
 #: effective densities (g/cm³) beyond these mean the stated mass and size disagree
 _DENSITY_RANGE = (0.001, 25.0)
 
@@ -63,21 +66,20 @@ def parse(text: str, *, impute_missing: bool = True, priors: Priors | None = Non
     qualities = read_qualities(sentences)
     a, b, c = assign_dimensions([m for m in measures if m.quantity == "length"], qualities.cues, warnings)
     mass = choose_mass(text, [m for m in measures if m.quantity == "mass"], warnings)
-    stated = ObjectFeatures(
-        a_cm=a, b_cm=b, c_cm=c, mass_g=mass, shape=qualities.shape, material=qualities.material,
-        rigidity=qualities.rigidity, texture=qualities.texture, fragility=qualities.fragility,
-    )
+    # positional, in FEATURES order (a_cm, b_cm, c_cm, mass_g, shape, material, rigidity, texture, fragility)
+    stated = ObjectFeatures(a, b, c, mass, qualities.shape, qualities.material, qualities.rigidity,
+                            qualities.texture, qualities.fragility)
     if None not in (a, b, c, mass):
         rho = mass / (a * b * c)
         if not _DENSITY_RANGE[0] <= rho <= _DENSITY_RANGE[1]:
             warnings.append(f"stated mass and size disagree: {rho:.3g} g/cm³ is outside "
                             f"{_DENSITY_RANGE[0]:g}-{_DENSITY_RANGE[1]:g} g/cm³")
-    if not text.strip():
+    if not text or text.isspace():  # nothing but white space (what str.strip removes)
         warnings.append("no text to parse")
     elif qualities.label is None and all(getattr(stated, f) is None for f in FEATURES):
         warnings.append(f"no object or feature found in {text[:60]!r}")
     features, imputed = stated, ()
-    if impute_missing and stated.missing():
+    if impute_missing and None in _all_features(stated):  # stated.missing(), without a generator
         features, imputed = impute(stated, priors or default_priors(), qualities.mass_hint)
     if len(warnings) > _MAX_WARNINGS:  # a pathological text must not yield a megabyte of warnings
         warnings = warnings[:_MAX_WARNINGS] + [f"... and {len(warnings) - _MAX_WARNINGS} more warnings"]

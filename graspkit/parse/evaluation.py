@@ -25,8 +25,13 @@ DESCRIPTION_COLUMNS: tuple[str, ...] = (
     "style", "split",
 )
 NUMERIC_TARGETS: tuple[str, ...] = ("a_cm", "b_cm", "c_cm", "mass_g")
-#: dev: developed on; test: written later but then used to fix the parser; holdout: parsed once, never tuned on
-SPLITS: tuple[str, ...] = ("dev", "test", "holdout")
+#: dev: developed on; test: written later but then used to fix the parser; holdout1, holdout2:
+#: each written after the parser froze (holdout2 blind: by someone who never saw the parser's
+#: code or output), scored once, then used to fix materials; holdout3: written blind after the
+#: last change, scored once, never tuned on
+SPLITS: tuple[str, ...] = ("dev", "test", "holdout1", "holdout2", "holdout3")
+#: the split whose scores are the held-out result
+HELD_OUT_SPLIT = "holdout3"
 
 
 def load_descriptions(path: Path | str | None = None, kb_ids: set[str] | None = None) -> pd.DataFrame:

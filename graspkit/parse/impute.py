@@ -15,8 +15,9 @@ from `data/objects.csv` by `priors_from_kb` (cached), never typed in:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import lru_cache
+from operator import attrgetter
 from typing import Any
 
 import numpy as np
@@ -28,6 +29,10 @@ MIN_GROUP = 5
 #: a material's most common rigidity/texture/fragility is imputed only above this share
 MODE_SHARE = 0.6
 _QUALITIES = ("rigidity", "texture", "fragility")
+_all_features = attrgetter(*FEATURES)
+#: ObjectFeatures' fields are FEATURES, in order: positional construction
+_POSITION = {name: k for k, name in enumerate(FEATURES)}
+assert tuple(f.name for f in fields(ObjectFeatures)) == FEATURES
 
 
 @dataclass(frozen=True)
@@ -114,9 +119,13 @@ def infer_shape(a: float, b: float, c: float, priors: Priors) -> str | None:
     """Shape whose median proportions (log b/a, log c/b) are nearest to the object's."""
     if not priors.shape_centroids:
         return None
-    p = (math.log(b / a), math.log(c / b))
-    return min(priors.shape_centroids,
-               key=lambda s: (p[0] - priors.shape_centroids[s][0]) ** 2 + (p[1] - priors.shape_centroids[s][1]) ** 2)
+    x, y = math.log(b / a), math.log(c / b)
+    best, best_d = None, math.inf
+    for shape, (cx, cy) in priors.shape_centroids.items():  # the first of equally near ones, as min()
+        d = (x - cx) ** 2 + (y - cy) ** 2
+        if d < best_d or best is None:
+            best, best_d = shape, d
+    return best
 
 
 def _density(priors: Priors, material: str | None, shape: str | None, hint: str | None) -> float:
@@ -167,14 +176,21 @@ def impute(stated: ObjectFeatures, priors: Priors, mass_hint: str | None = None
             if getattr(stated, feat) is None and value is not None:
                 filled[feat] = value
     # rounding an imputed value may break a >= b >= c by a hair: clamp it to its stated neighbour
+    # (the stated dimensions alone are in order: ObjectFeatures checks it)
     keys = ("a_cm", "b_cm", "c_cm")
-    vals = [filled.get(k, getattr(stated, k)) for k in keys]
-    for i in range(3):
-        for j in range(i + 1, 3):
-            if vals[i] is not None and vals[j] is not None and vals[i] < vals[j]:
-                if keys[j] in filled:
-                    vals[j] = filled[keys[j]] = vals[i]
-                else:
-                    vals[i] = filled[keys[i]] = vals[j]
-    features = ObjectFeatures(**{**{f: getattr(stated, f) for f in FEATURES}, **filled}) if filled else stated
-    return features, tuple(f for f in FEATURES if f in filled)
+    if "a_cm" in filled or "b_cm" in filled or "c_cm" in filled:
+        vals = [filled.get(k, getattr(stated, k)) for k in keys]
+        for i in range(3):
+            for j in range(i + 1, 3):
+                if vals[i] is not None and vals[j] is not None and vals[i] < vals[j]:
+                    if keys[j] in filled:
+                        vals[j] = filled[keys[j]] = vals[i]
+                    else:
+                        vals[i] = filled[keys[i]] = vals[j]
+    if not filled:
+        return stated, ()
+    values = list(_all_features(stated))
+    for name, value in filled.items():
+        values[_POSITION[name]] = value
+    features = ObjectFeatures(*values)
+    return features, tuple([f for f in FEATURES if f in filled])

@@ -92,13 +92,13 @@ MATERIALS: dict[str, str] = {}
 for _material, _words in {
     "fabric": "fabric cloth cotton felt wool woolen woollen textile polyester linen silk denim canvas "
               "fleece knit knitted terry velvet suede plush yarn microfiber microfibre burlap satin",
-    "glass": "glass glassy crystal pyrex borosilicate",
-    "metal": "metal metallic steel stainless aluminium aluminum iron cast-iron brass copper tin chrome "
-             "chromed titanium zinc bronze nickel alloy pewter tungsten",
-    "paper": "paper cardboard carton paperboard cardstock papier-mache corrugated newsprint",
+    "glass": "glass crystal pyrex borosilicate",
+    "metal": "metal steel stainless aluminium aluminum iron cast-iron brass copper tin chrome chromed "
+             "titanium zinc bronze nickel alloy pewter tungsten gold platinum silver wire",
+    "paper": "paper cardboard carton paperboard cardstock papier-mache corrugated newsprint card",
     "plastic": "plastic plastics polypropylene polyethylene polycarbonate acrylic abs pvc vinyl nylon "
                "polystyrene styrofoam melamine resin hdpe peva eva ldpe perspex plexiglass plexiglas celluloid",
-    "rubber": "rubber rubbery silicone latex neoprene elastomer",
+    "rubber": "rubber silicone latex neoprene elastomer",
     "wood": "wood wooden timber bamboo oak pine beech birch maple walnut plywood mdf hardwood "
             "softwood balsa cedar teak cherry-wood driftwood",
     "other": "ceramic ceramics porcelain stoneware earthenware terracotta clay stone marble granite "
@@ -112,12 +112,41 @@ MATERIAL_BIGRAMS: dict[tuple[str, str], str] = {
     ("stainless", "steel"): "metal", ("cast", "iron"): "metal", ("sheet", "metal"): "metal",
     ("carbon", "fiber"): "other", ("carbon", "fibre"): "other", ("memory", "foam"): "other",
     ("tin", "foil"): "metal", ("aluminium", "foil"): "metal", ("aluminum", "foil"): "metal",
+    ("sterling", "silver"): "metal",
 }
-#: nouns after a material word that make it a part of the object, not its body
+# Not material words: "rubbery", "glassy", "metallic" say what something is like ("a rubbery
+# feel", "a metallic finish"), not what it is made of.
+#: material words that state the material only as a noun's modifier ("an iron pan", "a wire
+#: hanger"); as the head noun they name the object ("a steam iron", "a charging wire")
+MODIFIER_MATERIALS = frozenset("iron wire".split())
+#: material words that mostly name something else - a colour or finish ("silver duct tape"), an
+#: object ("a playing card") - and are a material only after "made of" or in a bigram ("sterling
+#: silver", "made of card"). "gold" stays a material: "a gold ring" ("gold-tone" and
+#: "gold-coloured" are hyphenated words, not read as materials).
+COLOUR_MATERIALS = frozenset("silver card".split())
+#: synthetics that are woven into fabric for textile objects ("running shorts in nylon") and
+#: are plastic otherwise ("a nylon spatula")
+TEXTILE_SYNTHETICS = frozenset("nylon".split())
+#: objects made of fabric: a synthetic in their description is a fabric
+TEXTILE_NOUNS = frozenset("""
+shorts shirt t-shirt tee jacket coat trousers pants jeans skirt dress sock socks glove gloves mitten
+hat scarf bag backpack rucksack tote pouch strap webbing rope tent sheet pillowcase towel apron
+jersey hoodie sweater vest tights leggings swimsuit belt lanyard
+""".split())
+#: nouns after a material word that make it a part's material, not the body's; those also in
+#: MAIN_PART_NOUNS are main parts, the rest minor parts (see graspkit.parse.qualities)
 PART_NOUNS = frozenset("""
 handle handles lid lids cap caps grip grips strap straps base trim tip tips blade blades button buttons
 cover label sleeve rim knob knobs clip clips cord string hinge hinges ring band insert window feet leg
 legs wheel wheels top bottom spout nozzle bristles bristle head shaft screws zipper lining coating
+""".split())
+#: parts that carry the object's material: its body ("a hammer with a wooden handle and a steel
+#: head" is metal); the other PART_NOUNS are minor parts (handle, grip, cap, lid, strap, ...)
+MAIN_PART_NOUNS = frozenset("head heads blade blades shaft shafts body shell casing housing barrel frame frames".split())
+#: what holds or wraps the object: the material the hand touches ("soap in its paper wrapper")
+CONTAINER_NOUNS = frozenset("""
+wrapper wrapping wrap packaging package packet pack box carton bottle jar tube bag pouch sachet tin can
+case container tub envelope sheath
 """.split())
 #: words that introduce the body material ("made of", "made from")
 MATERIAL_INTRO = frozenset("made constructed built crafted moulded molded formed manufactured cast".split())

@@ -13,9 +13,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from nltk.tree import Tree
-
-from .chunking import chunk_quantities
+from .chunking import Chunk, chunk_quantities
 from .lexicon import CAPACITY_WORDS, WEIGHT_WORDS, unit_factor
 from .tagging import Token
 
@@ -50,7 +48,7 @@ class _Reader:
         self.warnings: list[str] = []
         self.measures: list[Measure] = []
         self._group = 0
-        self._units = [(t.start, t) for s in sentences for t in s if t.tag == "NNU"]
+        self._units: list[Token] | None = None  # all length units of the text, when first needed
         self._consumed: set[int] = set()  # id() of the tokens inside a quantitative chunk
 
     # -- units ---------------------------------------------------------------------------------
@@ -58,27 +56,28 @@ class _Reader:
         """Nearest length unit: first in the same sentence, then anywhere in the text."""
         here = [t for t in tokens if t.tag == "NNU"]
         pos = tokens[at].start
-        pool = here or [t for _, t in self._units]
+        if not here and self._units is None:
+            self._units = [t for s in self.sentences for t in s if t.tag == "NNU"]
+        pool = here or self._units
         return min(pool, key=lambda t: abs(t.start - pos)) if pool else None
 
     def _add(self, quantity: str, value: float, dim: str | None, group: int, toks: list[Token]) -> None:
         lo, hi = LENGTH_RANGE_CM if quantity == "length" else MASS_RANGE_G
         start, end = toks[0].start, toks[-1].end
         snippet = self.text[start:end]
+        if lo <= value <= hi:  # false for nan; infinities are out of range
+            self.measures.append(Measure(quantity, value, dim, group, start, end, snippet))
+            return
         unit = "cm" if quantity == "length" else "g"
         if not math.isfinite(value):
             self.warnings.append(f"dropped {quantity} {snippet!r}: not a finite number")
-            return
-        if not (lo <= value <= hi):
+        else:
             self.warnings.append(
                 f"dropped implausible {quantity} {snippet!r} = {value:g} {unit} (plausible: {lo:g}-{hi:g} {unit})")
-            return
-        self.measures.append(Measure(quantity, value, dim, group, start, end, snippet))
 
     # -- chunks --------------------------------------------------------------------------------
-    def _qty(self, tokens: list[Token], node: Tree, dim: str | None, group: int = -1) -> None:
-        idx = [i for i, _ in node.leaves()]
-        toks = [tokens[i] for i in idx]
+    def _qty(self, tokens: list[Token], node: Chunk, dim: str | None, group: int = -1) -> None:
+        toks = [tokens[i] for i in node]  # a QTY holds leaves only (the grammar's first stage)
         if len(toks) == 4:  # 5 ft 3 in: one measure only when the units agree and shrink
             (n1, u1, n2, u2) = toks
             if u1.unit == u2.unit and u1.factor > u2.factor:
@@ -88,8 +87,10 @@ class _Reader:
                 self._measure(n2.value * u2.factor, u2.unit, dim, group, toks[2:])
             return
         num, unit = toks
-        if unit.unit in ("length", "mass"):
-            self._measure(num.value * unit.factor, unit.unit, dim, group, toks)
+        if unit.unit == "length":
+            self._add("length", num.value * unit.factor, dim, group, toks)
+        elif unit.unit == "mass":
+            self._add("mass", num.value * unit.factor, None, group, toks)
 
     def _measure(self, value: float, quantity: str, dim: str | None, group: int, toks: list[Token]) -> None:
         self._add(quantity, value, dim if quantity == "length" else None, group, toks)
@@ -105,17 +106,17 @@ class _Reader:
             return
         self._add("length", tokens[i].value * unit.factor, dim, group, span)
 
-    def _size(self, tokens: list[Token], node: Tree, dim: str | None) -> None:
+    def _size(self, tokens: list[Token], node: Chunk, dim: str | None) -> None:
         self._group += 1
         group = self._group
-        parts = [p for p in node if not (isinstance(p, tuple) and p[1] == "XBY")]
-        units = [tokens[p.leaves()[-1][0]] for p in parts if isinstance(p, Tree)]
+        parts = [p for p in node if type(p) is Chunk or tokens[p].tag != "XBY"]
+        units = [tokens[p.leaves()[-1]] for p in parts if type(p) is Chunk]
         for k, p in enumerate(parts):
-            if isinstance(p, Tree):
+            if type(p) is Chunk:
                 self._qty(tokens, p, None, group)
                 continue
-            i = p[0]
-            later = [tokens[q.leaves()[-1][0]] for q in parts[k + 1:] if isinstance(q, Tree)]
+            i = p
+            later = [tokens[q.leaves()[-1]] for q in parts[k + 1:] if type(q) is Chunk]
             unit = later[0] if later else (units[-1] if units else self._inherited_unit(tokens, i))
             if unit is None or unit.unit != "length":
                 self.warnings.append(f"ignored {tokens[i].text!r} in {self.text[tokens[i].start:tokens[i].end]!r}:"
@@ -123,16 +124,23 @@ class _Reader:
                 continue
             self._add("length", tokens[i].value * unit.factor, None, group, [tokens[i]])
 
-    def _dim(self, tokens: list[Token], node: Tree) -> None:
-        dim = next((tokens[i].kind for i, tag in node.leaves() if tag in ("JJD", "NND")), None)
+    def _dim(self, tokens: list[Token], node: Chunk) -> None:
+        # the dimension word is a leaf of the DIM itself (QTY and SIZE hold none)
+        dim = None
+        for p in node:
+            if type(p) is int and (tokens[p].tag == "JJD" or tokens[p].tag == "NND"):
+                dim = tokens[p].kind
+                break
         for part in node:
-            if isinstance(part, Tree) and part.label() == "QTY":
-                self._qty(tokens, part, dim)
-            elif isinstance(part, Tree) and part.label() == "SIZE":
-                self._size(tokens, part, None)
-            elif part[1] == "CD":
-                span = [tokens[i] for i, _ in node.leaves()]
-                self._bare(tokens, part[0], dim, -1, span)
+            if type(part) is Chunk:
+                label = part.label
+                if label == "QTY":
+                    self._qty(tokens, part, dim)
+                elif label == "SIZE":
+                    self._size(tokens, part, None)
+            elif tokens[part].tag == "CD":
+                span = [tokens[i] for i in node.leaves()]
+                self._bare(tokens, part, dim, -1, span)
 
     def read(self) -> None:
         for tokens in self.sentences:
@@ -140,9 +148,9 @@ class _Reader:
             if "CD" not in tags or tags.isdisjoint(_CHUNK_TAGS):
                 continue  # no number, or no unit/dimension word/"x": no chunk can form
             for node in chunk_quantities(tokens):
-                if not isinstance(node, Tree):
-                    continue
-                label = node.label()
+                if type(node) is int:
+                    continue  # a leaf outside any chunk
+                label = node.label
                 n_before = len(self.measures)
                 if label == "QTY":
                     self._qty(tokens, node, None)
@@ -150,22 +158,24 @@ class _Reader:
                     self._size(tokens, node, None)
                 elif label == "DIM":
                     self._dim(tokens, node)
-                first = node.leaves()[0][0]
-                self._consumed.update(id(tokens[i]) for i, _ in node.leaves())
+                leaves = node.leaves()
+                first = leaves[0]
+                self._consumed.update([id(tokens[i]) for i in leaves])
                 for m in self.measures[n_before:]:
                     if m.quantity == "mass" and _is_capacity(tokens, first):
                         self.warnings.append(f"ignored {m.text!r}: a capacity, not the object's mass")
                         self.measures.remove(m)
 
-
     def check_unread(self) -> None:
         """Warn on numbers no chunk read: "1/0 in", "1.000,5 g", a number and unit left over."""
+        consumed = self._consumed
         for tokens in self.sentences:
+            last = len(tokens) - 1
             for i, tok in enumerate(tokens):
-                if _ZERO_DENOMINATOR.fullmatch(tok.lower):
+                if "/" in tok.lower and _ZERO_DENOMINATOR.fullmatch(tok.lower):
                     self.warnings.append(f"ignored {tok.text!r}: a fraction with a zero denominator")
                     continue
-                if i + 1 >= len(tokens) or id(tok) in self._consumed or not any(ch.isdigit() for ch in tok.text):
+                if i >= last or not tok.facts.has_digit or id(tok) in consumed:
                     continue
                 nxt = tokens[i + 1]
                 unreadable = tok.value is None and nxt.lower != "in" and unit_factor(nxt.text) is not None
@@ -187,6 +197,8 @@ def _same_values(a: list[float], b: list[float]) -> bool:
 
 def drop_conversions(text: str, measures: list[Measure]) -> list[Measure]:
     """Remove a measure that repeats the previous one in other units: "15 cm (6 in)", "2 lb / 0.9 kg"."""
+    if len(measures) < 2:
+        return list(measures)
     # one item per measure or per "A x B x C" group
     items: list[list[Measure]] = []
     for m in measures:
@@ -220,6 +232,8 @@ def choose_mass(sentences_text: str, masses: list[Measure], warnings: list[str])
     """The object's mass: the one next to a weight word ("weighs", "weight"), else the first."""
     if not masses:
         return None
+    if len(masses) == 1:  # the rules below can only choose it, and there are no others to warn about
+        return masses[0].value
     lowered = sentences_text.lower()
 
     def near_weight_word(m: Measure) -> bool:

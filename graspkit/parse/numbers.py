@@ -9,6 +9,7 @@ Everything here is pure and allocation-light: the parser calls it once per token
 
 from __future__ import annotations
 
+import math
 import re
 from functools import lru_cache
 
@@ -35,6 +36,10 @@ _UNICODE_FRACTIONS = {
     "½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125, "⅜": 0.375, "⅝": 0.625,
     "⅞": 0.875, "⅕": 0.2,
 }
+#: words read_number may start at besides numbers ("a half", "half a kilo", "one and a half")
+NUMBER_STARTERS = frozenset("a an half quarter one".split())
+#: words after a number that may continue it: "point", "and a half", "a half", "three quarters"
+_TAIL_STARTERS = frozenset(("point", "and", "a", "an", "one")) | _PARTS
 #: words that are a number on their own ("a couple of inches")
 _VAGUE = {"couple": 2.0, "pair": 2.0, "dozen": 12.0}
 
@@ -119,6 +124,11 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
     """
     n = len(words)
     w = words[i]
+    if w[:1].isdigit():  # "15", "1,200", "2.5e1": none of the word forms below starts with a digit
+        base = number_value(w)
+        if base is None:
+            return None
+        return _read_tail(words, base, i + 1)
     # "a half", "a quarter", "a couple of", "a dozen"
     if w in ("a", "an", "one") and i + 1 < n and words[i + 1] in _ONE_PART:
         value, j = FRACTION_WORDS[words[i + 1]], i + 2
@@ -141,6 +151,18 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
     j = i + 1
     if _is_word_number(w):
         base, j = _read_word_integer(words, i)
+    return _read_tail(words, base, j)
+
+
+def _read_tail(words: list[str], base: float, j: int) -> tuple[float, int]:
+    """The number `base` read up to words[j], with what follows it: a decimal ("two point five"),
+    a fraction ("1 1/2", "fifteen and half") or parts ("three quarters")."""
+    n = len(words)
+    # fast path: only these next words start a decimal, fraction or parts tail (see below)
+    if j >= n or (words[j] not in _TAIL_STARTERS and "/" not in words[j] and words[j] not in _UNICODE_FRACTIONS):
+        return base, j
+    if not math.isfinite(base):  # "1e400 1/2": no tail (int() below would raise); dropped later
+        return base, j
     # decimals said aloud: "two point five"
     if j + 1 < n and words[j] == "point" and words[j + 1].isdigit():
         base, j = float(f"{int(base)}.{words[j + 1]}"), j + 2

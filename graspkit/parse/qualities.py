@@ -1,19 +1,39 @@
 """Qualitative chunks to categories (Algorithm 1's ParseToCategorical) and the object's label.
 
-Material: the body's material wins over a part's ("a steel knife with a wooden handle" is
-metal): "made of X" > a material word inside the object's noun phrase > other mentions > a
-material followed by a part noun (handle, lid, ...). Texture, rigidity and fragility: the first
-mention, with "not fragile" -> sturdy and "slightly rough" -> medium.
+Material: each mention of a material word is ranked by what it says about the object; the
+highest rank wins, the earliest mention among equals:
+
+1. "made of X" (also "made from", "constructed of", "cast iron", ...), unless a part is made of
+   it ("a steel bottle with a cap made of plastic": the cap ranks as a minor part, below);
+2. the material of a container or wrapping that holds the object - what the hand touches:
+   "a bar of soap in its paper wrapper" is paper, "glass cleaner in a plastic bottle" plastic;
+3. a material word inside the object's noun phrase ("a wooden spoon");
+4. the material of a main part - head, body, blade, shaft, shell, frame: "a claw hammer with a
+   wooden handle and a steel head" is metal;
+5. any other mention;
+6. the material of a minor part - handle, grip, cap, lid, strap, button, ...: "a steel knife with
+   a wooden handle" is metal.
+
+Not read as materials: negated mentions ("not glass"); "iron" and "wire" as a head noun ("a steam
+iron", "a charging wire"; but "an iron pan", "a wire hanger"); "silver" and "card" outside "made
+of" or "sterling silver" (mostly a colour, "silver duct tape", or an object, "a playing card");
+resemblance words ("a rubbery feel"). Nylon is fabric in a textile object ("running shorts in
+nylon", `TEXTILE_NOUNS`), plastic otherwise.
+A substance that is the object itself ("a bar of soap", "a kitchen sponge") is its material
+(other), as the knowledge base records it. Texture, rigidity and fragility: the first mention,
+with "not fragile" -> sturdy and "slightly rough" -> medium.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .chunking import noun_phrases
+from .chunking import iter_noun_phrases
 from .dimensions import ShapeCues
 from .lexicon import (
     COLLECTIVE_NOUNS,
+    COLOUR_MATERIALS,
+    CONTAINER_NOUNS,
     CUBE_WORDS,
     FRAGILITY,
     GENERIC_NOUNS,
@@ -21,9 +41,11 @@ from .lexicon import (
     LIGHT_NOT_MASS,
     LIGHT_WORDS,
     LONG_ROUND_WORDS,
+    MAIN_PART_NOUNS,
     MATERIAL_BIGRAMS,
     MATERIAL_INTRO,
     MATERIALS,
+    MODIFIER_MATERIALS,
     NEGATED,
     NEGATIONS,
     PART_NOUNS,
@@ -32,6 +54,8 @@ from .lexicon import (
     SHAPE,
     SOFTENERS,
     SPHERE_WORDS,
+    TEXTILE_NOUNS,
+    TEXTILE_SYNTHETICS,
     TEXTURE,
     VAGUE_ADJECTIVES,
     unit_factor,
@@ -49,9 +73,13 @@ _SHAPE_NOUNS = {"ball": "radial", "sphere": "radial", "globe": "radial", "orb": 
                 "dowel": "long", "pole": "long", "baton": "long", "skewer": "long"}
 #: plurals whose singular is a material but which name something else ("glasses" = spectacles)
 _PLURAL_NOT_MATERIAL = frozenset("glasses irons papers woods tins cards".split())
-_MADE_SUFFIXES = frozenset("coated covered framed bodied based cased clad made lined handled topped".split())
+_MADE_SUFFIXES = frozenset("coated covered framed bodied based cased clad made lined handled topped plated".split())
 #: the label is looked for in the first sentences only
 _LABEL_SENTENCES = 4
+#: first words of the material bigrams and single material words: the tokens worth a closer look
+_MATERIAL_CUES = frozenset(MATERIALS) | frozenset(first for first, _ in MATERIAL_BIGRAMS)
+#: material words that cannot be an object's name ("card" and "silver" can: "a plastic card")
+_LABEL_MATERIALS = frozenset(MATERIALS) - COLOUR_MATERIALS
 _FALSE_MATERIALS = frozenset({("paper", "clip"), ("paper", "clips"), ("wood", "screw"), ("wood", "screws"),
                               ("glass", "cleaner"), ("tin", "opener"), ("paper", "weight")})
 
@@ -74,7 +102,7 @@ def _negated(tokens: list[Token], i: int) -> bool:
 
 def _unit_after_number(tokens: list[Token], i: int) -> bool:
     # "a box 1.000,5 g": the unit of an unreadable number is no part of the object's name
-    return i > 0 and any(ch.isdigit() for ch in tokens[i - 1].text) and unit_factor(tokens[i].text) is not None
+    return i > 0 and tokens[i - 1].facts.has_digit and unit_factor(tokens[i].text) is not None
 
 
 def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int]:
@@ -82,25 +110,26 @@ def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int
     for s_no, tokens in enumerate(sentences[:_LABEL_SENTENCES]):
         if not any(t.tag.startswith("NN") for t in tokens):
             continue
-        phrases = noun_phrases(tokens)
-        for k, idx in enumerate(phrases):
-            words = [tokens[i] for i in idx if any(ch.isalpha() for ch in tokens[i].text)
-                     and not _unit_after_number(tokens, i)]
-            while words and (words[0].lower in VAGUE_ADJECTIVES or words[0].lower in MATERIALS
+        phrases = iter_noun_phrases(tokens)
+        for idx in phrases:
+            words = [tokens[i] for i in idx if tokens[i].facts.has_alpha
+                     and not (i > 0 and tokens[i - 1].facts.has_digit and _unit_after_number(tokens, i))]
+            while words and (words[0].lower in VAGUE_ADJECTIVES or words[0].lower in _LABEL_MATERIALS
                              and len(words) > 1 and words[1].lower in VAGUE_ADJECTIVES):
                 words = words[1:] if words[0].lower in VAGUE_ADJECTIVES else [words[0]] + words[2:]
             if not words:
                 continue
             head = words[-1]
             if head.lemma in GENERIC_NOUNS or head.lower in GENERIC_NOUNS or all(
-                    w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in MATERIALS or w.lower in GENERIC_NOUNS
+                    w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in _LABEL_MATERIALS
+                    or w.lower in GENERIC_NOUNS
                     for w in words):
                 continue
             label_words = [w.lower for w in words]
-            ids = {i for i in idx}
+            ids = set(idx)
             # "a pack of (12) pencils"
-            if head.lemma in COLLECTIVE_NOUNS and k + 1 < len(phrases):
-                nxt = phrases[k + 1]
+            nxt = next(phrases, None) if head.lemma in COLLECTIVE_NOUNS else None
+            if nxt is not None:
                 between = [t for t in tokens[idx[-1] + 1:nxt[0]] if t.keep]
                 if between and between[0].lower == "of" and all(t.tag == "CD" for t in between[1:]):
                     label_words += ["of"] + [tokens[i].lower for i in nxt]
@@ -109,48 +138,81 @@ def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int
     return None, set(), -1
 
 
-def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence: int, words: set[str]) -> str | None:
-    if words.isdisjoint(MATERIALS) and not any("-" in w or w.endswith("paper") for w in words):
+#: ranks of a material mention (see the module docstring), highest first
+_MADE_OF, _CONTAINER, _IN_LABEL, _MAIN_PART, _MENTION, _MINOR_PART = 6, 5, 4, 3, 2, 1
+#: words before a container that say it holds the object ("in its paper wrapper")
+_INSIDE = frozenset("in inside within wrapped packed packaged".split())
+
+
+def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence: int, words: set[str],
+              joined: str) -> str | None:
+    # joined: the words joined by spaces; "-" or "paper" in it is necessary for the any() to hold
+    if words.isdisjoint(_MATERIAL_CUES) and not (("-" in joined or "paper" in joined)
+                                                 and any("-" in w or w.endswith("paper") for w in words)):
         return None
-    best: tuple[float, int, str] | None = None  # (priority, -order, material)
-    order = 0
+    best: tuple[int, int, str] | None = None  # (rank, -order, material)
+    label_heads = ({sentences[label_sentence][i].lemma for i in label_ids} | {sentences[label_sentence][i].lower
+                                                                              for i in label_ids}
+                   if 0 <= label_sentence < len(sentences) else set())
+    before = 0  # tokens in the sentences before this one
     for s_no, tokens in enumerate(sentences):
         n = len(tokens)
-        intro_at = -10
-        for i, tok in enumerate(tokens):
-            order += 1
-            if tok.lemma in MATERIAL_INTRO:
-                intro_at = i
+        # the tokens any branch below can read as a material, and the material intros ("made" is
+        # matched as a word: its lemma is "make")
+        candidates = [i for i, t in enumerate(tokens) if t.lower in _MATERIAL_CUES or t.lemma in MATERIALS
+                      or "-" in t.lower or "paper" in t.lower]
+        if not candidates:
+            before += n
+            continue
+        intros = [i for i, t in enumerate(tokens) if t.lower in MATERIAL_INTRO or t.lemma in MATERIAL_INTRO]
+        for i in candidates:
+            tok = tokens[i]
+            lower = tok.lower
+            intro_at = max([k for k in intros if k <= i], default=-10)
+            order = before + i + 1
             nxt = tokens[i + 1] if i + 1 < n else None
             material = None
-            if nxt is not None and (tok.lower, nxt.lower) in MATERIAL_BIGRAMS:
-                material = MATERIAL_BIGRAMS[(tok.lower, nxt.lower)]
-            elif tok.lower in MATERIALS and (nxt is None or (tok.lower, nxt.lower) not in _FALSE_MATERIALS):
-                material = MATERIALS[tok.lower]
-            elif tok.lemma in MATERIALS and tok.tag in ("NNS", "NNPS") and tok.lower not in _PLURAL_NOT_MATERIAL:
+            if nxt is not None and (lower, nxt.lower) in MATERIAL_BIGRAMS:
+                material = MATERIAL_BIGRAMS[(lower, nxt.lower)]
+            elif lower in MATERIALS and (nxt is None or (lower, nxt.lower) not in _FALSE_MATERIALS):
+                material = MATERIALS[lower]
+            elif tok.lemma in MATERIALS and tok.tag in ("NNS", "NNPS") and lower not in _PLURAL_NOT_MATERIAL:
                 material = MATERIALS[tok.lemma]  # "sponges"
-            elif tok.lower.endswith("paper") and tok.lower.isalpha():
+            elif lower.endswith("paper") and lower.isalpha():
                 material = "paper"  # sandpaper, wallpaper
-            elif "-" in tok.lower and tok.lower.split("-")[0] in MATERIALS and tok.lower.split("-")[1] in _MADE_SUFFIXES:
-                material = MATERIALS[tok.lower.split("-")[0]]  # "plastic-coated", "steel-framed"
+            elif "-" in lower and lower.split("-")[0] in MATERIALS and lower.split("-")[1] in _MADE_SUFFIXES:
+                material = MATERIALS[lower.split("-")[0]]  # "plastic-coated", "steel-framed"
             if material is None or _negated(tokens, i):
                 continue
+            made_of = 0 <= i - intro_at <= 3
+            if not made_of and (lower in COLOUR_MATERIALS or lower in MODIFIER_MATERIALS
+                                and (nxt is None or not nxt.tag.startswith("NN"))):
+                continue  # "silver tape" (a colour), "a steam iron" (the object itself)
             # the noun this material word modifies: skip further material/adjective words
             j = i + 1
             while j < n and (tokens[j].lower in MATERIALS or tokens[j].tag in ("JJ", "CC", ",")):
                 j += 1
             head = tokens[j].lemma if j < n else ""
-            if 0 <= i - intro_at <= 3:
-                priority = 3.0
+            if made_of:
+                # what is made of it: a part ("a cap made of plastic") ranks as that part
+                subject = next((t.lemma for t in reversed(tokens[max(0, intro_at - 3):intro_at]) if t.keep), "")
+                rank = _MAIN_PART if subject in MAIN_PART_NOUNS else _MINOR_PART if subject in PART_NOUNS else _MADE_OF
+            elif head in CONTAINER_NOUNS and any(t.lower in _INSIDE for t in tokens[max(0, i - 3):i]):
+                rank = _CONTAINER
+            elif head in MAIN_PART_NOUNS:
+                rank = _MAIN_PART
             elif head in PART_NOUNS:
-                priority = 0.0
+                rank = _MINOR_PART
             elif s_no == label_sentence and i in label_ids:
-                priority = 2.0
+                rank = _IN_LABEL
             else:
-                priority = 1.0
-            cand = (priority, -order, material)
+                rank = _MENTION
+            if lower in TEXTILE_SYNTHETICS and (head in TEXTILE_NOUNS or label_heads & TEXTILE_NOUNS):
+                material = "fabric"  # "running shorts in lightweight nylon"
+            cand = (rank, -order, material)
             if best is None or cand > best:
                 best = cand
+        before += n
     return best[2] if best else None
 
 
@@ -213,21 +275,21 @@ def _mass_hint(sentences: list[list[Token]], words: set[str]) -> str | None:
     return None
 
 
-def _cues(nouns: set[str], label: str | None) -> ShapeCues:
-    label_words = set(label.split()) if label else set()
-    sphere = not nouns.isdisjoint(SPHERE_WORDS) or any(w.endswith("ball") and w.isalpha() for w in nouns)
-    return ShapeCues(
-        sphere=sphere,
-        cube=bool(nouns & CUBE_WORDS),
-        round=bool(nouns & ROUND_WORDS) or sphere,
-        long_round=bool((label_words or nouns) & LONG_ROUND_WORDS),
-    )
+def _cues(nouns: set[str], label: str | None, joined: str) -> ShapeCues:
+    sphere = not nouns.isdisjoint(SPHERE_WORDS) or (
+        "ball" in joined and any(w.endswith("ball") and w.isalpha() for w in nouns))
+    # the label's words decide whether the object is long and round, else all words do
+    long_round = not LONG_ROUND_WORDS.isdisjoint(label.split() if label else nouns)
+    return ShapeCues(sphere, not nouns.isdisjoint(CUBE_WORDS), sphere or not nouns.isdisjoint(ROUND_WORDS),
+                     long_round)
 
 
 def read_qualities(sentences: list[list[Token]]) -> Qualities:
     # every word and lemma once: most descriptions mention few category words, so each reader
     # below can skip its scan when none of its words occurs
-    words = {t.lower for s in sentences for t in s} | {t.lemma for s in sentences for t in s}
+    words = {t.lower for s in sentences for t in s}
+    words.update([t.lemma for s in sentences for t in s if t.lemma is not t.lower])
+    joined = " ".join(words)
     label, ids, s_no = _find_label(sentences)
     fragility = _first_category(sentences, FRAGILITY, "fragility", words)
     if fragility is None and _fragile_phrase(sentences, words):
@@ -235,10 +297,10 @@ def read_qualities(sentences: list[list[Token]]) -> Qualities:
     return Qualities(
         label=label,
         shape=_shape(sentences, label, words),
-        material=_material(sentences, ids, s_no, words),
+        material=_material(sentences, ids, s_no, words, joined),
         texture=_first_category(sentences, TEXTURE, "texture", words),
         rigidity=_first_category(sentences, RIGIDITY, "rigidity", words),
         fragility=fragility,
         mass_hint=_mass_hint(sentences, words),
-        cues=_cues(words, label),
+        cues=_cues(words, label, joined),
     )

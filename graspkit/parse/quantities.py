@@ -9,14 +9,18 @@ NNU length unit, NNM mass unit, NNV other measure (ml, fl oz, cm², mAh), XBY th
 
 from __future__ import annotations
 
+import math
+
 from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, unit_factor
 from .numbers import is_fraction_token, midpoint, number_value, read_number
 from .tagging import Token
+from .words import FACTS, IS_MEASURE_WORD, MAY_START_NUMBER
 
-_NUMBER_STARTERS = frozenset("a an half quarter one".split())
 _RANGE_WORDS = frozenset("- – — to or".split())
 _SEPARATORS = frozenset("x × * by".split())
 _FRACTION_PARTS = frozenset("half quarter quarters third thirds fifth fifths eighth eighths tenth tenths".split())
+#: every lower-cased word that tag_measure_words may tag; "=" and ":" are symbols, lower == text
+_MEASURE_WORDS = _SEPARATORS | frozenset(DIM_AFTER) | frozenset(DIM_NOUN) | frozenset(("around", "=", ":"))
 _QUOTES = frozenset('"”″\'’′#')
 #: after a number, "in" is a preposition when one of these follows ("2 in the box", "7 in diameter")
 _IN_IS_PREPOSITION_BEFORE = frozenset("the a an each all total it its one his her this that".split()) | frozenset(DIM_NOUN)
@@ -46,8 +50,14 @@ def _unit_of(tok: Token, prev: Token | None, nxt: Token | None) -> tuple[str, fl
 
 
 def _number_token(toks: list[Token], i: int, j: int, value: float) -> Token:
-    text = " ".join(t.text for t in toks[i:j])
-    return Token(text, text.lower(), toks[i].start, toks[j - 1].end, tag="CD", lemma=text.lower(), value=value)
+    if j == i + 1:  # one word: the token itself becomes the number (nothing else refers to it yet)
+        tok = toks[i]
+        tok.lower = tok.lemma = tok.facts.lower
+        tok.tag, tok.value = "CD", value
+        return tok
+    text = " ".join([t.text for t in toks[i:j]])
+    lower = text.lower()
+    return Token(text, lower, toks[i].start, toks[j - 1].end, FACTS[text], tag="CD", lemma=lower, value=value)
 
 
 def merge_numbers(toks: list[Token]) -> list[Token]:
@@ -57,20 +67,23 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
     i, n = 0, len(toks)
     while i < n:
         w = words[i]
-        if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") and unit_factor(toks[i + 1].text):
-            out.append(_number_token(toks, i, i + 1, 1.0))
-            i += 1
-            continue
-        if w in _NUMBER_STARTERS or number_value(w) is not None:
+        facts = toks[i].facts
+        if facts.may_start_number if facts.lower == w else MAY_START_NUMBER[w]:
+            if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") \
+                    and unit_factor(toks[i + 1].text):
+                out.append(_number_token(toks, i, i + 1, 1.0))
+                i += 1
+                continue
             r = read_number(words, i)
             if r is not None:
                 value, j = r
                 out.append(_number_token(toks, i, j, value))
                 i = j
                 continue
-        if toks[i].tag == "CD":  # "15.5.2019", a lone "HUNDRED": the tagger's CD, but no value we can read
-            toks[i].tag = "NN"
-        out.append(toks[i])
+        tok = toks[i]
+        if tok.tag == "CD":  # "15.5.2019", a lone "HUNDRED": the tagger's CD, but no value we can read
+            tok.tag = "NN"
+        out.append(tok)
         i += 1
     return out
 
@@ -81,9 +94,10 @@ def tag_units(toks: list[Token]) -> None:
     has_and = False
     for i, tok in enumerate(toks):
         lower = tok.lower
-        has_and = has_and or lower == "and"
-        if unit_factor(lower) is None and lower not in OTHER_UNITS:
-            continue  # fast path: most words are no measure word in any spelling or case
+        facts = tok.facts
+        if not (facts.measure_word if facts.lower == lower else IS_MEASURE_WORD[lower]):  # fast path: most words are no measure word in any spelling or case
+            has_and = has_and or lower == "and"
+            continue
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
         u = _unit_of(tok, prev, nxt)
@@ -97,11 +111,12 @@ def tag_units(toks: list[Token]) -> None:
                 nxt.tag, nxt.value = "SYM", None
         elif prev is not None and prev.tag == "CD" and tok.lower in OTHER_UNITS:
             tok.tag, tok.unit = "NNV", "other"
-    # "an inch and a half", "a pound and a quarter" ("a half" is already one CD token)
-    for i in range(n - 3 if has_and else 0):
+    # "an inch and a half", "a pound and a quarter" ("a half" is already one CD token); only
+    # positions two before an "and" can match, and nothing here changes a token's lower form
+    for i in [k - 2 for k in range(2, n - 1) if toks[k].lower == "and"] if has_and else ():
         if (toks[i].tag == "CD" and toks[i + 1].tag in ("NNU", "NNM") and toks[i + 2].lower == "and"
                 and toks[i + 3].tag == "CD" and _is_fraction_phrase(toks[i + 3])
-                and toks[i].value == int(toks[i].value) and (i + 4 >= n or toks[i + 4].tag not in ("NNU", "NNM"))):
+                and math.isfinite(toks[i].value) and toks[i].value == int(toks[i].value) and (i + 4 >= n or toks[i + 4].tag not in ("NNU", "NNM"))):
             toks[i].value += toks[i + 3].value
             for t in toks[i + 2:i + 4]:
                 t.keep, t.tag = False, "DROP"
@@ -149,6 +164,7 @@ def merge_ranges(toks: list[Token]) -> list[Token]:
                     i += 1
                     continue
                 tok.text = f"{tok.text} {toks[j].text} {second.text}"
+                tok.facts = FACTS[tok.text]
                 if between:
                     out[-1].keep = False
                 out.append(tok)
@@ -167,6 +183,8 @@ def tag_measure_words(toks: list[Token]) -> None:
     """Mark "x"/"by" between numbers (XBY) and dimension words (JJD after a measure, NND nouns)."""
     n = len(toks)
     for i, tok in enumerate(toks):
+        if tok.lower not in _MEASURE_WORDS and tok.lemma not in DIM_NOUN:
+            continue  # no branch below applies
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
         if tok.lower in _SEPARATORS and prev is not None and nxt is not None and \

@@ -15,18 +15,15 @@ from functools import lru_cache
 
 from .lexicon import STOP_WORDS, unit_factor
 from .numbers import number_value
+from .words import FACTS, TOKEN_RE, WordCache, WordFacts
 
 #: texts longer than this are cut (with a warning): a description is a few sentences
 MAX_CHARS = 100_000
 
-_FRACS = "½¼¾⅓⅔⅛⅜⅝⅞⅕"
-_TOKEN_RE = re.compile(
-    r"(?P<sci>\d+(?:\.\d+)?[eE][-+]?\d+)"  # "2.5e1" is one number, not 2.5, "e", 1
-    rf"|(?P<comp>\d+(?:\.\d+)?-[^\W\d_][^\W_]*(?:-[^\W_]+)*)"
-    rf"|(?P<num>\d+(?:[.,]\d+)*(?:/\d+)?[{_FRACS}]?|\.\d+|[{_FRACS}])"
-    r"|(?P<word>[^\W\d_]+(?:['’][^\W\d_]+)*(?:-[^\W_]+)*)"
-    r"|(?P<sym>\S)"
-)
+#: the texts of all tokens of a text, in order (TOKEN_RE without its groups: findall gives strings)
+_TOKEN_TEXT_RE = re.compile(re.sub(r"\(\?P<\w+>", "(?:", TOKEN_RE.pattern))
+assert _TOKEN_TEXT_RE.groups == 0  # else findall gives tuples
+_TOKEN_TEXTS = _TOKEN_TEXT_RE.findall
 _SENTENCE_END = frozenset(".!?;")
 #: a period after these words is part of the word ("approx. 15 cm", "6 in. long")
 _ABBREVIATIONS = frozenset("approx appr ca dia diam in ft lb lbs oz no vs etc mm cm kg gr gm yd fl sq cu e.g i.e".split())
@@ -43,6 +40,7 @@ class Token:
     lower: str
     start: int
     end: int
+    facts: WordFacts  # FACTS[text]; kept in step with `text` by whoever changes it
     tag: str = ""
     lemma: str = ""
     value: float | None = None
@@ -52,11 +50,15 @@ class Token:
     keep: bool = True  # survives stop-word removal
 
 
+def _token(text: str, lower: str, start: int, end: int) -> Token:
+    return Token(text, lower, start, end, FACTS[text])
+
+
 def _hyphen_parts(parts: list[str], start: int) -> list[Token]:
     """Tokens for the parts of a hyphenated word starting at character ``start``."""
     out, pos = [], start
     for p in parts:
-        out.append(Token(p, p.lower(), pos, pos + len(p)))
+        out.append(_token(p, p.lower(), pos, pos + len(p)))
         pos += len(p) + 1
     return out
 
@@ -67,7 +69,7 @@ def _split_compound(text: str, start: int) -> list[Token]:
     rest = parts[1:]
     if unit_factor(rest[0]) is not None and not any(ch.isdigit() for p in rest for ch in p):
         return _hyphen_parts(parts, start)
-    return [Token(text, text.lower(), start, start + len(text))]
+    return [_token(text, text.lower(), start, start + len(text))]
 
 
 def _split_word(text: str, start: int) -> list[Token]:
@@ -76,7 +78,7 @@ def _split_word(text: str, start: int) -> list[Token]:
     if any(unit_factor(p) for p in parts) and all(
             unit_factor(p) or number_value(p) is not None or p.lower() in _SPLIT_PARTS for p in parts):
         return _hyphen_parts(parts, start)
-    return [Token(text, text.lower(), start, start + len(text))]
+    return [_token(text, text.lower(), start, start + len(text))]
 
 
 _SPLIT_PARTS = frozenset("and a an quarter half long wide thick tall high deep".split())
@@ -86,26 +88,32 @@ def tokenize(text: str) -> list[list[Token]]:
     """Split text into sentences of tokens (sentence ends: . ! ? ; and line breaks)."""
     sentences: list[list[Token]] = []
     current: list[Token] = []
-    prev_end = 0
     has_newline = "\n" in text
-    for m in _TOKEN_RE.finditer(text):
-        s, e = m.span()
+    find = text.find
+    e = 0
+    # findall gives the tokens' texts; between two tokens there is only white space (any other
+    # character is a "sym" token), so each starts where its text is next found; its kind is the
+    # pattern group it matched, a property of the text alone (WordFacts.kind)
+    for tok_text in _TOKEN_TEXTS(text):
+        prev_end = e
+        s = find(tok_text, prev_end)
+        e = s + len(tok_text)
         if has_newline and current and "\n" in text[prev_end:s]:
             sentences.append(current)
             current = []
-        prev_end = e
-        kind = m.lastgroup
-        tok_text = m.group()
+        facts = FACTS[tok_text]
+        kind = facts.kind
         if kind == "word":
-            lower = tok_text.lower()
             if "-" in tok_text:
                 current.extend(_split_word(tok_text, s))
-            elif (lower[-1] == "x" and len(tok_text) > 1 and e < len(text) and text[e].isdigit()
-                  and unit_factor(tok_text[:-1])):
-                current.append(Token(tok_text[:-1], lower[:-1], s, e - 1))
-                current.append(Token("x", "x", e - 1, e))
+                continue
+            lower = facts.lower
+            if (lower[-1] == "x" and len(tok_text) > 1 and e < len(text) and text[e].isdigit()
+                    and unit_factor(tok_text[:-1])):
+                current.append(_token(tok_text[:-1], lower[:-1], s, e - 1))
+                current.append(_token("x", "x", e - 1, e))
             else:
-                current.append(Token(tok_text, lower, s, e))
+                current.append(Token(tok_text, lower, s, e, facts))
             continue
         if kind == "comp":
             current.extend(_split_compound(tok_text, s))
@@ -115,20 +123,20 @@ def tokenize(text: str) -> list[list[Token]]:
             if (current and current[-1].text in _MINUS and current[-1].end == s
                     and (len(current) < 2 or current[-2].end < current[-1].start or current[-2].tag != "num")):
                 sign = current.pop()
-                tok = Token("-" + tok_text, "-" + tok_text, sign.start, e)
+                tok = _token("-" + tok_text, "-" + tok_text, sign.start, e)
             else:
-                tok = Token(tok_text, tok_text, s, e)
+                tok = Token(tok_text, tok_text, s, e, facts)
             tok.tag = "num"  # provisional, replaced by the tagger
             current.append(tok)
             continue
         # symbols
         if tok_text in _ATTACHED_UNITS and current and current[-1].tag == "num" and current[-1].end == s:
-            current.append(Token(tok_text, _ATTACHED_UNITS[tok_text], s, e))
+            current.append(Token(tok_text, _ATTACHED_UNITS[tok_text], s, e, facts))
             continue
         if tok_text == "." and current and current[-1].lower in _ABBREVIATIONS and _next_is_lower(text, e):
             current[-1].end = e
             continue
-        current.append(Token(tok_text, tok_text, s, e))
+        current.append(Token(tok_text, tok_text, s, e, facts))
         if tok_text in _SENTENCE_END:
             sentences.append(current)
             current = []
@@ -138,23 +146,17 @@ def tokenize(text: str) -> list[list[Token]]:
 
 
 def _next_is_lower(text: str, pos: int) -> bool:
-    m = _TOKEN_RE.search(text, pos)
+    m = TOKEN_RE.search(text, pos)
     return bool(m) and not m.group()[0].isupper()
-
-
-@lru_cache(maxsize=1)
-def _pattern_parser():
-    # Imported lazily: textblob pulls in nltk (slow import); the lexicon loads on first use.
-    from textblob.en import parser
-
-    return parser
 
 
 def pos_tag(words: list[str]) -> list[str]:
     """Penn Treebank tags of one sentence's words, exactly as TextBlob's PatternTagger gives them."""
     if not words:
         return []
-    return [tag for _, tag in _pattern_parser().find_tags(list(words))]
+    tags = [FACTS[w].tag for w in words]
+    tags[0] = FACTS[words[0]].first_tag
+    return tags
 
 
 _NOUN_CONTEXT = frozenset("DT JJ NN NNP CD PRP$ POS".split())
@@ -182,24 +184,28 @@ def lemmatize(lower: str, tag: str) -> str:
     return lower
 
 
+#: tags whose words lemmatize may change (plural nouns, verbs); for the others the lemma is the word
+_LEMMATIZED = WordCache(lambda tag: tag in ("NNS", "NNPS") or tag.startswith("VB"))
+
+
 def tag_sentence(tokens: list[Token]) -> None:
     """Fill tag and lemma of each token in place (POS tagging + lemmatization)."""
-    tags = pos_tag([t.text for t in tokens])
     n = len(tokens)
-    for i, (tok, tag) in enumerate(zip(tokens, tags)):
+    prev = ""
+    for i, tok in enumerate(tokens):
+        tag = tok.facts.tag if i else tok.facts.first_tag  # pos_tag of the texts
         # The lexicon-only tagger (no Brill context rules) reads "can", "handle", "stick" as verbs
         # everywhere; after a determiner, adjective or noun they are nouns ("a soup can", "a USB
         # stick"). "can" before a verb or "not" stays a modal.
-        prev = tags[i - 1] if i else ""
         if prev in _NOUN_CONTEXT:
             if tag == "MD" and tok.lower == "can":
-                nxt = tags[i + 1] if i + 1 < n else ""
+                nxt = tokens[i + 1].facts.tag if i + 1 < n else ""
                 if nxt != "VB" and (i + 1 >= n or tokens[i + 1].lower not in ("not", "n't", "also")):
-                    tag = tags[i] = "NN"
+                    tag = "NN"
             elif tag == "VB":
-                tag = tags[i] = "NN"
-        tok.tag = tag
-        tok.lemma = lemmatize(tok.lower, tag)
+                tag = "NN"
+        tok.tag = prev = tag
+        tok.lemma = lemmatize(tok.lower, tag) if _LEMMATIZED[tag] else tok.lower
 
 
 def mark_stop_words(tokens: list[Token]) -> None:

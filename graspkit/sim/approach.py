@@ -25,6 +25,7 @@ only through these, its collision shapes (`hand_points`) and its palm.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -130,7 +131,8 @@ def object_sdf(obj: SimObject, pts_m: np.ndarray) -> np.ndarray:
 def hand_points(client: int, body: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Points (N, 3) [m] in the body's base (inertial) frame, radii (N,) [m] and link indices
     (N,) of spheres covering the hand's collision shapes as posed now: capsule axes sampled at
-    least every 1 cm, box corners, sphere centres, cylinder rims."""
+    least every 1 cm, box surfaces (`BOX_SAMPLE_M`, the palm's `PALM_SAMPLE_M`), sphere centres,
+    cylinder rims."""
     base_pos, base_orn = p.getBasePositionAndOrientation(body, physicsClientId=client)
     inv_pos, inv_orn = p.invertTransform(base_pos, base_orn)
     pts, radii, links = [], [], []
@@ -144,9 +146,9 @@ def hand_points(client: int, body: int) -> tuple[np.ndarray, np.ndarray, np.ndar
             if kind == p.GEOM_CAPSULE:
                 n = max(2, int(np.ceil(dims[0] / 0.01)) + 1)
                 local, r = [(0, 0, z) for z in np.linspace(-dims[0] / 2, dims[0] / 2, n)], dims[1]
-            elif kind == p.GEOM_BOX:
-                hx, hy, hz = (d / 2 for d in dims[:3])
-                local, r = [(sx * hx, sy * hy, sz * hz) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], 0.0
+            elif kind == p.GEOM_BOX:  # its surface, sampled at least every BOX_SAMPLE_M
+                spacing = PALM_SAMPLE_M if link == -1 else BOX_SAMPLE_M
+                local, r = _box_surface(np.asarray(dims[:3], float) / 2, spacing), 0.0
             elif kind == p.GEOM_SPHERE:
                 local, r = [(0, 0, 0)], dims[0]
             elif kind == p.GEOM_CYLINDER:
@@ -158,12 +160,31 @@ def hand_points(client: int, body: int) -> tuple[np.ndarray, np.ndarray, np.ndar
                 continue
             spos, sorn = p.multiplyTransforms(lpos, lorn, shape[5], shape[6])
             spos, sorn = p.multiplyTransforms(inv_pos, inv_orn, spos, sorn)
-            rot = matrix(sorn)
-            for q in local:
-                pts.append(np.asarray(spos) + rot @ np.asarray(q, float))
-                radii.append(r)
-                links.append(link)
-    return np.array(pts), np.array(radii), np.array(links)
+            local = np.asarray(local, dtype=float).reshape(-1, 3)
+            pts.append(np.asarray(spos) + local @ matrix(sorn).T)
+            radii.append(np.full(len(local), r))
+            links.append(np.full(len(local), link))
+    return np.concatenate(pts), np.concatenate(radii), np.concatenate(links)
+
+
+#: Sample spacing [m] of box surfaces in `hand_points`: fingertip pads (15 mm wide) and the palm.
+BOX_SAMPLE_M = 0.005
+PALM_SAMPLE_M = 0.02
+
+
+def _box_surface(half_m: np.ndarray, spacing_m: float) -> np.ndarray:
+    """Points on a box's surface (its centre at the origin), at most ``spacing_m`` apart."""
+    return _box_surface_cached(tuple(float(h) for h in half_m), float(spacing_m))
+
+
+@functools.lru_cache(maxsize=64)
+def _box_surface_cached(half_m: tuple[float, float, float], spacing_m: float) -> np.ndarray:
+    half = np.array(half_m)
+    axes = [np.linspace(-h, h, max(2, int(np.ceil(2 * h / spacing_m)) + 1)) for h in half]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    out = grid[np.any(np.isclose(np.abs(grid), half), axis=1)]
+    out.flags.writeable = False  # shared between calls
+    return out
 
 
 def orthonormal_to(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -44,7 +44,7 @@ class _LoadedAR10:
         self.body_id = handle.body_id
         self.tip_links = {f: handle.link_index[f"{f}_distal"] for f in FINGERS}
 
-    def set_targets(self, angles_rad: np.ndarray, force_scale: float = 1.0) -> None:
+    def set_targets(self, angles_rad: np.ndarray, force_scale=1.0) -> None:
         self.handle.drive(angles_rad, force_scale=force_scale)
 
     def reset(self, angles_rad: np.ndarray) -> None:

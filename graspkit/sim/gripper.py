@@ -27,10 +27,10 @@ class _Loaded:
         self.client, self.body_id = client, body
         self.tip_links = {"thumb": 0, "finger": 1}
 
-    def set_targets(self, angles_rad: np.ndarray, force_scale: float = 1.0) -> None:
-        force = JAW_FORCE_N * float(force_scale)
+    def set_targets(self, angles_rad: np.ndarray, force_scale=1.0) -> None:
+        forces = JAW_FORCE_N * np.broadcast_to(np.asarray(force_scale, dtype=float), (2,))
         p.setJointMotorControlArray(self.body_id, [0, 1], p.POSITION_CONTROL, targetPositions=list(angles_rad),
-                                    forces=[force, force], physicsClientId=self.client)
+                                    forces=[float(f) for f in forces], physicsClientId=self.client)
 
     def reset(self, angles_rad: np.ndarray) -> None:
         for j, q in enumerate(angles_rad):

@@ -70,9 +70,9 @@ class LoadedHand(Protocol):
     #: FSR links: finger name -> pybullet link index whose contact force stands in for the FSR
     tip_links: dict[str, int]
 
-    def set_targets(self, angles_rad: np.ndarray, force_scale: float = 1.0) -> None:
+    def set_targets(self, angles_rad: np.ndarray, force_scale: float | np.ndarray = 1.0) -> None:
         """Command the actuated joints (position control, force-limited), couplings included;
-        ``force_scale`` scales the joints' force limits."""
+        ``force_scale`` scales the joints' force limits (one number, or one per joint)."""
 
     def reset(self, angles_rad: np.ndarray) -> None:
         """Teleport the joints to a pose (before a trial only)."""

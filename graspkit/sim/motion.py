@@ -43,7 +43,11 @@ class TrialRun:
         self.fsr = np.zeros(len(self.fingers))
         self.obj_contact: dict[int, float] = {}
         self.rows: list[tuple] = []
+        self._squeezing = False
         self.n_joints = closure.angles_rad.shape[1]
+        # the non-back-drivable actuators' ratchet (TrialParams.back_drivable), set by hold_fingers
+        self.held: np.ndarray | None = None
+        self.drive_dir = np.sign(np.round(closure.at(closure.max_alpha) - closure.at(0.0), 6))
 
     @property
     def phase(self) -> int:
@@ -70,7 +74,29 @@ class TrialRun:
             idx = list(self.hand.finger_joints[f])
             alpha = self.alpha[f] + (self.prm.squeeze_alpha if squeeze and self.stopped[f] else 0.0)
             q[idx] = self.closure.at(alpha)[idx]
-        self.loaded.set_targets(np.clip(q, self.hand.lower_rad, self.hand.upper_rad))
+        q = np.clip(q, self.hand.lower_rad, self.hand.upper_rad)
+        self._squeezing = squeeze
+        if self.held is None:
+            self.loaded.set_targets(q)
+            return
+        # leadscrew ratchet: a joint follows its actuator's drive direction at the stall force;
+        # pushed back past the furthest it got, it is driven back there, stiffly
+        measured = self.loaded.angles()
+        d = self.drive_dir
+        self.held = np.where(d > 0, np.maximum(self.held, measured), np.where(d < 0, np.minimum(self.held, measured),
+                                                                              self.held))
+        pushed_back = np.where(d != 0, d * (self.held - measured), np.abs(self.held - measured))
+        pushed_back = pushed_back > self.prm.ratchet_tolerance_rad
+        self.loaded.set_targets(np.where(pushed_back, self.held, q),
+                                force_scale=np.where(pushed_back, self.prm.holding_force_scale, 1.0))
+
+    def hold_fingers(self, on: bool) -> None:
+        """Engage (from the squeeze on) or release the leadscrew ratchet; no-op for back-drivable
+        actuators (`TrialParams.back_drivable`)."""
+        if on and not self.prm.back_drivable:
+            self.held = self.loaded.angles()
+        else:
+            self.held = None
 
     # -- sensing ------------------------------------------------------------------------------
     def sense(self) -> None:
@@ -105,6 +131,8 @@ class TrialRun:
             self.scene.sim_time_s += self.scene.physics.time_step_s
             if self.steps % self.prm.sensor_period_steps == 0:
                 self.sense()
+                if self.held is not None:
+                    self.command_fingers(self._squeezing)
                 if on_sense is not None:
                     on_sense()
             if self.spec.keep_trace and self.steps % self.prm.trace_period_steps == 0:

@@ -35,10 +35,14 @@ class TrialParams:
     localization), drawn from the trial seed. wrist_max_force_n: force (and torque, N m) cap
     of the wrist constraint, above the Sawyer's 4 kg payload.
 
-    Limitation: pybullet's position motors are back-drivable at their force limit, while the
-    AR10's leadscrew actuators are not; a load that pushes a stalled finger open is resisted
-    only by the stall torque here, so holds are conservative. (Locking the fingers at their
-    measured angles instead releases the squeeze, since rigid contacts keep no preload.)
+    back_drivable: False (default) models the AR10's leadscrew actuators, which a load cannot
+    push back: from the squeeze on, a joint moves freely in the direction its actuator drives
+    it (at most at its stall force), while a joint pushed back by more than
+    `ratchet_tolerance_rad` from the furthest it got is driven back there with
+    `holding_force_scale` x its force limit (the leadscrew's static friction, not the motor,
+    holds it). True gives plain pybullet position motors, which yield at their force limit.
+    (Locking the fingers rigidly at their measured angles instead would release the squeeze,
+    since rigid contacts keep no preload: the ratchet keeps the stall force pressing.)
     """
 
     fsr_threshold_n: float = 1.0
@@ -63,6 +67,9 @@ class TrialParams:
     trace_period_steps: int = 8  # trace rows at 30 Hz
     max_speed_m_s: float = 5.0  # faster than this is a physics blow-up
     place: bool = True
+    back_drivable: bool = True
+    holding_force_scale: float = 5.0
+    ratchet_tolerance_rad: float = 0.005
 
 
 @dataclass(frozen=True)

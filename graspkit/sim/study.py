@@ -120,6 +120,32 @@ class HeldOutStrategy:
         chosen, _, _ = first_deployable(order, tuple(float(feats[d]) for d in ("a_cm", "b_cm", "c_cm")))
         return chosen or order[0]
 
+    def predict_planned(self, object_id: str, features: Mapping[str, Any] | None = None) -> str | None:
+        """What ``graspkit plan --simulate`` executes: the most probable class the trial planner
+        predicts to hold (`graspkit.sim.feasibility.first_feasible`), else `predict_deployable`."""
+        from .feasibility import first_feasible
+
+        p = self.proba(object_id, features)
+        if not p.sum() > 0:
+            return None
+        feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
+        chosen, _ = first_feasible([CLASSES[i] for i in np.argsort(-p, kind="stable")], feats)
+        return chosen or self.predict_deployable(object_id, features)
+
+
+def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_jobs: int = 1) -> dict[str, str | None]:
+    """`HeldOutStrategy.predict_planned` for many objects, the planner checks run with joblib."""
+    from joblib import Parallel, delayed
+
+    from .feasibility import first_feasible
+
+    jobs = []
+    for oid in object_ids:
+        p = strategy.proba(oid)
+        jobs.append((oid, [CLASSES[i] for i in np.argsort(-p, kind="stable")] if p.sum() > 0 else []))
+    found = Parallel(n_jobs=n_jobs)(delayed(first_feasible)(order, dict(strategy.kb.loc[oid])) for oid, order in jobs)
+    return {oid: chosen or strategy.predict_deployable(oid) for (oid, _), (chosen, _) in zip(jobs, found)}
+
 
 def description_plans(descriptions: pd.DataFrame, kb: pd.DataFrame, strategy: HeldOutStrategy,
                       object_ids: Sequence[str]) -> pd.DataFrame:

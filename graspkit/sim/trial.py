@@ -146,6 +146,7 @@ def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, inf
 
     # 4. squeeze: the stopped fingers' actuators stall against the object at their force limit
     run.phase = 3
+    run.hold_fingers(True)
     run.step(run.n_steps(prm.squeeze_s))
     info.update(grasp_angles_rad=tuple(float(v) for v in loaded.angles()),
                 object_in_hand=_object_in_wrist_frame(cid, body, scene.object_id))
@@ -195,6 +196,7 @@ def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, inf
         run.phase = 6
         run.move_wrist_over(top, plan.grasp_position_m + np.array([0, 0, 0.003]), prm.place_duration_s)
         run.phase = 7
+        run.hold_fingers(False)
         n = run.n_steps(prm.release_s)
         start = dict(run.alpha)
         for i in range(1, n + 1):

@@ -1,0 +1,31 @@
+"""The planner's pre-execution check: which grasp classes it predicts to hold, and why not."""
+
+import pytest
+
+from graspkit.sim.feasibility import check_grasp, first_feasible
+
+CALCULATOR = dict(a_cm=15.4, b_cm=7.9, c_cm=1.5, mass_g=116.0, shape="thin", material="plastic", texture="smooth")
+
+
+def test_a_pinch_across_a_calculator_is_feasible():
+    check = check_grasp(CALCULATOR, "rp.b")
+    assert check.feasible and check.reason == ""
+    assert check_grasp(CALCULATOR, "rp.b") == check  # deterministic
+
+
+@pytest.mark.parametrize("features, grasp_class, words", [
+    ({**CALCULATOR, "a_cm": 0.0}, "rp.b", "a_cm"),  # an impossible object is not planned
+    ({**CALCULATOR, "b_cm": 20.0, "c_cm": 15.0}, "wh.bc", "mm"),  # too wide for the hand's wrap
+    (CALCULATOR, "xx.y", "xx.y"),  # no such class
+])
+def test_infeasible_classes_say_why(features, grasp_class, words):
+    check = check_grasp(features, grasp_class)
+    assert not check.feasible and words in check.reason
+
+
+def test_first_feasible_skips_classes_the_planner_rejects():
+    chosen, checks = first_feasible(["wh.bc", "rp.b", "rc.bc"], {**CALCULATOR, "b_cm": 9.5})
+    assert [c.grasp_class for c in checks][-1] == chosen
+    assert all(not c.feasible for c in checks[:-1]) and checks[-1].feasible
+    none, tried = first_feasible(["xx.y"], CALCULATOR)
+    assert none is None and len(tried) == 1
