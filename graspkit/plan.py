@@ -170,8 +170,8 @@ def _believed_object(result: PlanResult) -> dict[str, Any]:
 def checked(result: PlanResult) -> PlanResult:
     """The plan the robot executes: the most probable class that the trial planner predicts to
     hold on the believed object (`graspkit.sim.feasibility.first_feasible`: pre-shape clear of
-    the object, a stable presentation, pads meeting it inside the friction cone), with its
-    closure; unchanged when that is already the planned class or when no class passes."""
+    the object, a stable presentation, pads meeting it inside the friction cone, a pinch's
+    squeeze carrying its weight), with its closure; unchanged when that is already the planned class or when no class passes."""
     from dataclasses import replace
 
     from .hand import plan_closure

@@ -151,9 +151,8 @@ def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence:
                                                  and any("-" in w or w.endswith("paper") for w in words)):
         return None
     best: tuple[int, int, str] | None = None  # (rank, -order, material)
-    label_heads = ({sentences[label_sentence][i].lemma for i in label_ids} | {sentences[label_sentence][i].lower
-                                                                              for i in label_ids}
-                   if 0 <= label_sentence < len(sentences) else set())
+    label_tokens = [sentences[label_sentence][i] for i in label_ids] if 0 <= label_sentence < len(sentences) else []
+    label_words = {t.lemma for t in label_tokens} | {t.lower for t in label_tokens}
     before = 0  # tokens in the sentences before this one
     for s_no, tokens in enumerate(sentences):
         n = len(tokens)
@@ -207,7 +206,7 @@ def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence:
                 rank = _IN_LABEL
             else:
                 rank = _MENTION
-            if lower in TEXTILE_SYNTHETICS and (head in TEXTILE_NOUNS or label_heads & TEXTILE_NOUNS):
+            if lower in TEXTILE_SYNTHETICS and (head in TEXTILE_NOUNS or label_words & TEXTILE_NOUNS):
                 material = "fabric"  # "running shorts in lightweight nylon"
             cand = (rank, -order, material)
             if best is None or cand > best:

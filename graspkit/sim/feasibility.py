@@ -30,11 +30,19 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-from ..taxonomy import split
-from .approach import AXES, PRESENTATION
-from .hands import PlanningError, get_hand
-from .objects import InvalidObjectError, make_object
-from .planning import PlanFailure, plan_approach, plan_dims
+from ..taxonomy import GraspClass, split
+from .approach import matrix
+from .hands import Closure, LoadedHand, PlanningError, SimHand, get_hand
+from .objects import InvalidObjectError, SimObject, make_object
+from .planning import (
+    PlanFailure,
+    base_frame,
+    believed_object,
+    contact_alpha,
+    plan_approach,
+    plan_dims,
+    virtual_fingers,
+)
 from .records import TrialSpec
 
 #: A pinch's friction capacity must carry this multiple of the object's weight (lift
@@ -60,41 +68,34 @@ class GraspCheck:
     grip_n: float | None = None
 
 
-def squeeze_capacity_n(cid: int, loaded, hand, grasp_class: str, closure, width_m: float) -> float:
+def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
+                       believed: SimObject) -> float:
     """The largest force [N] the thumb can press against the opposing fingers (or they against
-    it, whichever is weaker) along the closure axis, at the completion where the virtual
-    fingers are ``width_m`` apart (module docstring)."""
-    from .planning import virtual_fingers
-
-    gc = split(grasp_class)
-    alpha = 1.0
-    for a in np.linspace(0.0, 1.0, 41):
-        vf1, vf2 = virtual_fingers(cid, loaded, hand, gc, closure, float(a))
-        if np.linalg.norm(vf2 - vf1) <= width_m:
-            alpha = float(a)
-            break
+    it, whichever is weaker) along the closure axis, where the closure meets the believed
+    object (`planning.contact_alpha`; module docstring)."""
+    alpha = contact_alpha(cid, loaded, hand, closure, gc, believed)
     vf1, vf2 = virtual_fingers(cid, loaded, hand, gc, closure, alpha)  # also poses the hand at alpha
-    u = (vf2 - vf1) / max(np.linalg.norm(vf2 - vf1), 1e-9)
-    _, orn = p.getBasePositionAndOrientation(loaded.body_id, physicsClientId=cid)
-    u_world = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3) @ u
     body = loaded.body_id
+    base_pos, base_rot = base_frame(cid, body)
+    u = base_rot @ ((vf2 - vf1) / max(np.linalg.norm(vf2 - vf1), 1e-9))  # in the world
     movable = [j for j in range(p.getNumJoints(body, physicsClientId=cid))
                if p.getJointInfo(body, j, physicsClientId=cid)[2] != p.JOINT_FIXED]
     q = [p.getJointState(body, j, physicsClientId=cid)[0] for j in movable]
     tau_max = np.array([p.getJointInfo(body, j, physicsClientId=cid)[10] for j in movable])
     zeros = [0.0] * len(movable)
+    tips = loaded.fingertip_positions()
 
     def tip_force(finger: str, direction: np.ndarray) -> float:
         link = loaded.tip_links[finger]
-        tip = [0.0, 0.0, float(p.getJointInfo(body, link + 1, physicsClientId=cid)[14][2])] \
-            if link + 1 < p.getNumJoints(body, physicsClientId=cid) else [0.0, 0.0, 0.0]
-        jac = np.array(p.calculateJacobian(body, link, tip, q, zeros, zeros, physicsClientId=cid)[0])[:, -len(movable):]
-        lever = np.abs(jac.T @ direction)
+        link_pos, link_orn = p.getLinkState(body, link, computeForwardKinematics=True, physicsClientId=cid)[4:6]
+        pad = matrix(link_orn).T @ (tips[finger] - np.array(link_pos))  # the pad centre in the link frame
+        jac = np.array(p.calculateJacobian(body, link, pad.tolist(), q, zeros, zeros, physicsClientId=cid)[0])
+        lever = np.abs(jac[:, -len(movable):].T @ direction)  # the floating base's 6 columns come first
         used = lever > 1e-6
         return float(np.min(tau_max[used] / lever[used])) if used.any() else 0.0
 
-    thumb = tip_force("thumb", u_world)
-    opposing = sum(tip_force(f, -u_world) for f in closure.active_fingers if f != "thumb")
+    thumb = tip_force("thumb", u)
+    opposing = sum(tip_force(f, -u) for f in closure.active_fingers if f != "thumb")
     return min(thumb, opposing)
 
 
@@ -121,10 +122,8 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
         grip = None
         if gc.type in PINCH_TYPES:
-            believed = make_object({**spec.features(), **dict(zip(("a_cm", "b_cm", "c_cm"), plan_dims(spec)))})
-            width = 2 * believed.half_extents_m[AXES.index(PRESENTATION[grasp_class].closes)]
-            width += 2 * float(getattr(sim_hand, "tip_radius_m", 0.0))
-            grip = squeeze_capacity_n(cid, loaded, sim_hand, grasp_class, closure, width)
+            believed = believed_object(spec)
+            grip = squeeze_capacity_n(cid, loaded, sim_hand, closure, gc, believed)
             carried_g = 2 * believed.lateral_friction * grip / GRAVITY_M_S2 * 1000 / WEIGHT_SAFETY_FACTOR
             if carried_g < believed.mass_g:
                 failed.append(f"a {grip:.1f} N squeeze (mu {believed.lateral_friction:.2f}) carries "

@@ -38,7 +38,7 @@ def plan_approach(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, load
     inertial_pos, inertial_orn = p.getDynamicsInfo(body, -1, physicsClientId=cid)[3:5]
     in_rot = ap.matrix(inertial_orn)
     try:
-        believed = make_object({**spec.features(), **dict(zip(("a_cm", "b_cm", "c_cm"), plan_dims(spec)))})
+        believed = believed_object(spec)
         g, u = contact_geometry(cid, loaded, hand, closure, gc, believed)
     except (InvalidObjectError, ValueError) as exc:
         raise PlanFailure(f"cannot plan the approach: {exc}") from None
@@ -97,20 +97,30 @@ def contact_geometry(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closu
     """Grasp centre g and closure axis u (hand base frame) where the closure should meet the
     object: at the first completion whose virtual-finger distance is down to the object's width
     plus the pads (a palm grasp wraps on to its planned end, alpha = 1)."""
-    width = 2 * believed.half_extents_m[AXES.index(ap.PRESENTATION[gc.name].closes)]
-    width += 2 * float(getattr(hand, "tip_radius_m", 0.0))
-    alpha = 1.0
-    if not ap.PRESENTATION[gc.name].palm:
-        for a in np.linspace(0.0, 1.0, 41):
-            vf1, vf2 = virtual_fingers(cid, loaded, hand, gc, closure, float(a))
-            if np.linalg.norm(vf2 - vf1) <= width:
-                alpha = float(a)
-                break
+    alpha = 1.0 if ap.PRESENTATION[gc.name].palm else contact_alpha(cid, loaded, hand, closure, gc, believed)
     vf1, vf2 = virtual_fingers(cid, loaded, hand, gc, closure, alpha)
     u = vf2 - vf1
     if np.linalg.norm(u) < 1e-6:
         raise ValueError("the virtual fingers coincide in the closing pose")
     return (vf1 + vf2) / 2, u / np.linalg.norm(u)
+
+
+def contact_alpha(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
+                  believed: SimObject) -> float:
+    """The first completion (in steps of 1/40) whose virtual-finger distance is down to the
+    object's width across the class's closing axis plus the pads; 1.0 if none is."""
+    width = 2 * believed.half_extents_m[AXES.index(ap.PRESENTATION[gc.name].closes)]
+    width += 2 * float(getattr(hand, "tip_radius_m", 0.0))
+    for a in np.linspace(0.0, 1.0, 41):
+        vf1, vf2 = virtual_fingers(cid, loaded, hand, gc, closure, float(a))
+        if np.linalg.norm(vf2 - vf1) <= width:
+            return float(a)
+    return 1.0
+
+
+def believed_object(spec: TrialSpec) -> SimObject:
+    """The object as the planner believes it: the spec's features with its planning dimensions."""
+    return make_object({**spec.features(), **dict(zip(("a_cm", "b_cm", "c_cm"), plan_dims(spec)))})
 
 
 def plan_dims(spec: TrialSpec) -> tuple[float, float, float]:

@@ -35,12 +35,13 @@ class TrialParams:
     localization), drawn from the trial seed. wrist_max_force_n: force (and torque, N m) cap
     of the wrist constraint, above the Sawyer's 4 kg payload.
 
-    back_drivable: False (default) models the AR10's leadscrew actuators, which a load cannot
-    push back: from the squeeze on, a joint moves freely in the direction its actuator drives
+    back_drivable: True (default) gives plain pybullet position motors, which yield at their force
+    limit. False models the AR10's leadscrew actuators, which a load cannot push back: from the
+    squeeze on, a joint moves freely in the direction its actuator drives
     it (at most at its stall force), while a joint pushed back by more than
     `ratchet_tolerance_rad` from the furthest it got is driven back there with
     `holding_force_scale` x its force limit (the leadscrew's static friction, not the motor,
-    holds it). True gives plain pybullet position motors, which yield at their force limit.
+    holds it). It held less often than the plain motors in our sweeps, so it is not the default.
     (Locking the fingers rigidly at their measured angles instead would release the squeeze,
     since rigid contacts keep no preload: the ratchet keeps the stall force pressing.)
     """
