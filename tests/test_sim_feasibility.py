@@ -23,6 +23,14 @@ def test_infeasible_classes_say_why(features, grasp_class, words):
     assert not check.feasible and words in check.reason
 
 
+def test_a_closure_that_would_sweep_into_the_table_is_rejected():
+    # a screwdriver-sized handle lying on the table: the wrap's fingers would pass under it, so the
+    # plan raises the hand off the grasp it was planned for; the check says so instead
+    handle = dict(a_cm=20.0, b_cm=3.5, c_cm=3.5, mass_g=100.0, shape="long", material="plastic", texture="medium")
+    check = check_grasp(handle, "wh.bc")
+    assert not check.feasible and "into the table" in check.reason
+
+
 def test_first_feasible_skips_classes_the_planner_rejects():
     chosen, checks = first_feasible(["wh.bc", "rp.b", "rc.bc"], {**CALCULATOR, "b_cm": 9.5})
     assert [c.grasp_class for c in checks][-1] == chosen

@@ -33,3 +33,17 @@ def test_a_flat_object_rests_on_its_largest_face(cls):
     up = matrix(captured["orn"]).T @ np.array([0.0, 0.0, 1.0])
     assert abs(up[2]) > 0.99  # the c axis (1.2 cm) is vertical: it lies flat
     assert out.outcome == "success", (out.detail, out.approach)
+
+
+def test_antipodal_contacts_need_the_line_between_them_inside_both_friction_cones():
+    from graspkit.sim.placement import _antipodal
+
+    cos_cone = np.cos(np.radians(20.0))
+    thumb, out_thumb = np.array([0.0, -0.01, 0.0]), np.array([0.0, -1.0, 0.0])  # outward normals
+    finger, out_finger = np.array([0.0, 0.01, 0.0]), np.array([0.0, 1.0, 0.0])
+    assert _antipodal(thumb, out_thumb, finger, out_finger, cos_cone)
+    # the same faces, the finger 1 cm along the object: the squeeze line tilts 27 deg, out of the cone
+    assert not _antipodal(thumb, out_thumb, finger + np.array([0.01, 0.0, 0.0]), out_finger, cos_cone)
+    # 5 mm along stays inside a 20 deg cone (14 deg)
+    assert _antipodal(thumb, out_thumb, finger + np.array([0.005, 0.0, 0.0]), out_finger, cos_cone)
+    assert not _antipodal(thumb, out_thumb, thumb, out_finger, cos_cone)  # one point is no pinch

@@ -216,6 +216,11 @@ def place_object(preset: ClassPreset, dims_cm) -> Primitive:
 
 ALL4 = ("index", "middle", "ring", "little")
 
+# Size ranges: the object sizes d_o [mm] the class's virtual-finger sweep covers (``vf.fit``).
+# rp.c shares the rp topology with rp.b and reaches the same 70 mm (a 5 cm box pinched on its
+# two large faces), the lateral pinch wt.c 30 mm: widened to where their sweeps stay usable with
+# a linear fit R^2 >= 0.99 (notebook 06: rp.c 0.997, wt.c 0.994), from 30 and 16 mm.
+
 CLASS_PRESETS: dict[str, ClassPreset] = {
     "rc.ab": ClassPreset("rc.ab", TYPE_TOPOLOGIES["rc"], ("index", "middle", "ring"), "tip", "cylinder",
                          ("u", "x"), ("a", "b", "c"), "pinch", (0.0, 0.0, 0.0), (30.0, 80.0), (6.0, 6.0, 1.5)),
@@ -224,7 +229,7 @@ CLASS_PRESETS: dict[str, ClassPreset] = {
     "rp.b": ClassPreset("rp.b", TYPE_TOPOLOGIES["rp"], ("index", "middle"), "tip", "box",
                         ("x", "u"), ("a", "b", "c"), "pinch", (0.0, 0.0, 0.0), (20.0, 70.0), (8.0, 4.0, 1.5)),
     "rp.c": ClassPreset("rp.c", TYPE_TOPOLOGIES["rp"], ("index", "middle"), "tip", "box",
-                        ("x", "w"), ("a", "b", "c"), "pinch", (0.0, 0.0, 0.0), (3.0, 30.0), (5.0, 3.0, 1.0)),
+                        ("x", "w"), ("a", "b", "c"), "pinch", (0.0, 0.0, 0.0), (3.0, 70.0), (5.0, 3.0, 1.0)),
     "wc.abc": ClassPreset("wc.abc", TYPE_TOPOLOGIES["wc"], ALL4, "tip", "sphere",
                           ("x", "y"), ("a", "b", "c"), "palm", (-15.0, 170.0, 1.0), (64.0, 88.0), (7.5, 7.5, 7.5)),
     "wh.bc": ClassPreset("wh.bc", TYPE_TOPOLOGIES["wh"], ALL4, "tip", "cylinder",
@@ -234,7 +239,7 @@ CLASS_PRESETS: dict[str, ClassPreset] = {
     "wp.bc": ClassPreset("wp.bc", TYPE_TOPOLOGIES["wp"], ALL4, "middle", "cylinder",
                          ("z", "y"), ("b", "c", "a"), "palm", (-15.0, 170.0, 1.0), (16.0, 44.0), (15.0, 3.0, 3.0)),
     "wt.c": ClassPreset("wt.c", TYPE_TOPOLOGIES["wt"], ("index",), "middle", "box",
-                        ("x", "y"), ("c", "a", "b"), "lateral", (0.0, 20.0, 0.0), (1.0, 16.0), (6.0, 4.0, 0.6)),
+                        ("x", "y"), ("c", "a", "b"), "lateral", (0.0, 20.0, 0.0), (1.0, 30.0), (6.0, 4.0, 0.6)),
 }
 
 

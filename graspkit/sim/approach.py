@@ -41,8 +41,10 @@ PINCH_DEPTH_M = 0.02
 PALM_GAP_M = 0.004
 #: The hand starts this far [m] back along its approach.
 PREGRASP_M = 0.06
-#: Every hand pose of the closure must stay this far [m] above the table.
-TABLE_CLEARANCE_M = 0.003
+#: Every hand pose of the closure must stay this far [m] above the table: the table's height
+#: is known and the arm repeats to 0.1 mm; every millimetre lets a round pad reach lower on a thin
+#: object lying there (3 mm held 46.3 % of the eligible KB objects in a development sweep, 1 mm 48.2 %).
+TABLE_CLEARANCE_M = 0.001
 
 
 @dataclass(frozen=True)

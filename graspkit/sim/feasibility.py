@@ -3,10 +3,14 @@
 Before a trial runs, `graspkit.sim.planning.plan_approach` replays the planned closure against
 the object as the robot believes it (its planning dimensions, resting at its nominal place) and
 scores every presentation: the pre-shaped hand clears the object, the object rests stably, and
-the thumb and an opposing finger meet it with their pads inside the friction cone. A robot can
-run the same check before it commits to a class; `first_feasible` does, in the order of the
-predicted probabilities, which is the rule ``graspkit plan`` and notebook 07 use ("the most
-probable class the planner predicts to hold").
+the thumb and an opposing finger meet it with their pads inside the friction cone (a pinch also
+on a squeeze line inside both cones, the antipodal test). The check also rejects a plan whose
+closure would sweep more than `placement.RAISE_TOLERANCE_M` into the table: the trial then lifts
+the hand off the pose the grasp was planned for (a wrap's fingers passing under a handle that
+lies on the table); such plans held in 7 of 42 development trials, against 56 of 71 that
+needed no raise. A robot can run the same check before it commits to a class;
+`first_feasible` does, in the order of the predicted probabilities, which is the rule
+``graspkit plan`` and notebook 07 use ("the most probable class the planner predicts to hold").
 
 Pinches (the precision types and the lateral pinch wt, which hold the object between two
 virtual fingers only) must also be strong enough: the largest squeeze the actuators can apply
@@ -34,6 +38,7 @@ from ..taxonomy import GraspClass, split
 from .approach import matrix
 from .hands import Closure, LoadedHand, PlanningError, SimHand, get_hand
 from .objects import InvalidObjectError, SimObject, make_object
+from .placement import RAISE_TOLERANCE_M
 from .planning import (
     PlanFailure,
     base_frame,
@@ -120,6 +125,8 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
         except PlanFailure as exc:
             return GraspCheck(grasp_class, False, str(exc))
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
+        if grasp.score[3] < 0:  # the closure runs into the table unless the hand is raised off its plan
+            failed.append(f"the closure sweeps {-grasp.score[3] * 100 + RAISE_TOLERANCE_M * 100:.1f} cm into the table")
         grip = None
         if gc.type in PINCH_TYPES:
             believed = believed_object(spec)

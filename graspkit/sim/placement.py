@@ -18,7 +18,10 @@ the best combination, comparing in order:
    its closure axis level (one virtual finger cannot be under it);
 3. the grasp is predicted to hold: the thumb and an opposing finger touch the object, with
    their distal pads and contact normals within the friction cone of the closure axis, and no
-   opposing finger touches it otherwise (precision), or anywhere (power);
+   opposing finger touches it otherwise (precision), or anywhere (power); a precision grip must
+   also pass the antipodal test (`_antipodal`): the line from the thumb's contact to the
+   opposing contacts' centroid lies inside both friction cones, else the squeeze turns the
+   object out of the grip (two pads offset along a handle, the lateral pinch's usual failure);
 4. the closure (each finger up to its contact) sweeps no deeper than `RAISE_TOLERANCE_M` into
    the table (else the hand is raised by what is missing, and the contacts re-predicted);
 5. a lower object centre (a larger face down), then a precision grip `LOW_GRIP` below the
@@ -189,24 +192,42 @@ def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: n
         mine = samples.finger == k
         hit = touching[:, mine].any(axis=1)
         if not hit.any():
-            per_finger.append((None, 0.0))  # this finger never touches
+            per_finger.append((None, 0.0, None, None))  # this finger never touches
             continue
         a = int(np.argmax(hit))
         stop[mine] = a
         idx = np.flatnonzero(mine)[np.argmin(gap[a, mine])]
-        align = abs(_sdf_normal(obj, local[a, idx])[j_close])
+        normal = _sdf_normal(obj, local[a, idx])  # outward, at the touching sphere
+        align = abs(normal[j_close])
         if palm:  # a wrap holds wherever it touches
             ok = True
         else:  # pinches press with the pads (a lateral pinch presses on the index's side) inside the cone
             ok = bool((samples.pad[idx] or (gc.type == "wt" and k > 0)) and align >= cos_cone)
-        per_finger.append((ok, align))
+        surface = local[a, idx] - normal * (gap[a, idx] + samples.radii[idx])  # the touched point of the object
+        per_finger.append((ok, align, surface, normal))
     idle = samples.finger < 0
     stop[idle] = max([int(s) for s in stop[~idle]] or [n_alpha - 1])
-    thumb_ok, thumb_align = per_finger[0]
-    opp = [al for ok, al in per_finger[1:] if ok]
+    thumb_ok, thumb_align, thumb_at, thumb_n = per_finger[0]
+    opp = [f for f in per_finger[1:] if f[0]]
     # an opposing finger pressing outside the friction cone pushes the object out
-    holds = bool(thumb_ok and opp) and all(ok is not False for ok, _ in per_finger[1:])
-    return _Contacts(stop, holds, min(thumb_align, max(opp)) if holds else 0.0, first)
+    holds = bool(thumb_ok and opp) and all(f[0] is not False for f in per_finger[1:])
+    if holds and not palm:
+        holds = _antipodal(thumb_at, thumb_n, np.mean([f[2] for f in opp], axis=0),
+                           np.mean([f[3] for f in opp], axis=0), cos_cone)
+    return _Contacts(stop, holds, min(thumb_align, max(f[1] for f in opp)) if holds else 0.0, first)
+
+
+def _antipodal(p1: np.ndarray, n1: np.ndarray, p2: np.ndarray, n2: np.ndarray, cos_cone: float) -> bool:
+    """Two-contact force closure (Nguyen's antipodal test): the line between the contacts lies
+    inside the friction cone of both inward normals (-n, n outward), so the squeeze along it
+    cannot turn the object out of the grip. Contacts closer than 1 mm count as one point."""
+    line = p2 - p1
+    dist = float(np.linalg.norm(line))
+    if dist < 1e-3:
+        return False
+    line /= dist
+    n2 = n2 / max(float(np.linalg.norm(n2)), 1e-12)
+    return bool(-n1 @ line >= cos_cone and n2 @ line >= cos_cone)
 
 
 def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: ClosureSamples) -> GraspPlan:
