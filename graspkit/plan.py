@@ -144,6 +144,7 @@ def readable(result: PlanResult) -> str:
         sim = result.simulation
         lines.append(f"simulation: {sim['outcome']} (lift {sim['lift_cm']:.1f} cm, slip {sim['slip_cm']:.1f} cm"
                      + (f"; {sim['detail']}" if sim["detail"] else "") + ")")
+    lines.extend(f"note: {n}" for n in result.notes)
     return "\n".join(lines)
 
 
@@ -169,9 +170,9 @@ def _believed_object(result: PlanResult) -> dict[str, Any]:
 
 def checked(result: PlanResult) -> PlanResult:
     """The plan the robot executes: the most probable class that the trial planner predicts to
-    hold on the believed object (`graspkit.sim.feasibility.first_feasible`: pre-shape clear of
-    the object, a stable presentation, pads meeting it inside the friction cone, a pinch's
-    squeeze carrying its weight), with its closure; unchanged when that is already the planned class or when no class passes."""
+    hold on the believed object (`graspkit.sim.feasibility.first_feasible`, whose module lists
+    the criteria), with its closure; unchanged when that is already the planned class, and
+    unchanged with a note saying why the planned class fails the check when no class passes."""
     from dataclasses import replace
 
     from .hand import plan_closure
@@ -180,8 +181,9 @@ def checked(result: PlanResult) -> PlanResult:
     order = [CLASSES[i] for i in np.argsort(-result.probabilities, kind="stable")]
     chosen, checks = first_feasible(order, _believed_object(result))
     if chosen is None:
+        why = next((c.reason for c in checks if c.grasp_class == result.grasp_class), "")
         return replace(result, notes=(*result.notes, "the planner predicts no class to hold; executing "
-                                      f"{result.grasp_class} anyway"))
+                                      f"{result.grasp_class} anyway" + (f" ({why})" if why else "")))
     if chosen == result.grasp_class:
         return result
     skipped = "; ".join(f"{c.grasp_class}: {c.reason}" for c in checks[:-1])

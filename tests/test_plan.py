@@ -95,3 +95,13 @@ def test_checked_plan_executes_a_class_the_planner_predicts_to_hold(planner):
     assert check_grasp({**result.acquired.to_dict(), **dict(zip(("a_cm", "b_cm", "c_cm"), result.hand_dims_cm))},
                        result.grasp_class).feasible
     assert result.trajectory is not None and result.trajectory_error is None
+
+
+def test_when_no_class_passes_the_check_the_plan_says_why(planner):
+    from graspkit.plan import checked, readable
+
+    pen = checked(planner.plan("a plastic pen, 14.5 cm long and 9 mm thick, 17 grams"))
+    notes = [n for n in pen.notes if "no class to hold" in n]
+    assert len(notes) == 1, pen.notes
+    assert "fingertips are not predicted to hold it" in notes[0]  # the executed class's failed criterion
+    assert f"note: {notes[0]}" in readable(pen)

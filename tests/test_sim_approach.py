@@ -44,3 +44,13 @@ def test_sdf_signs():
 def test_quaternion_round_trip(euler):
     m = matrix(p.getQuaternionFromEuler(euler))
     assert np.allclose(matrix(quat_from_matrix(m)), m, atol=1e-9)
+
+
+def test_raising_a_plan_keeps_its_approach_and_its_clear_path_flag():
+    from graspkit.sim.approach import WristPlan, raised
+
+    plan = WristPlan(np.zeros(3), np.array([0.0, 0.0, 0.06]), np.array([0.0, 0.0, 0.0, 1.0]),
+                     np.array([0.0, 0.0, -1.0]), clear_path=False)
+    up = raised(plan, 0.01)
+    assert np.allclose(up.grasp_position_m, [0, 0, 0.01]) and np.allclose(up.pregrasp_position_m, [0, 0, 0.07])
+    assert up.clear_path is False and np.allclose(up.approach_dir, plan.approach_dir)

@@ -28,7 +28,15 @@ def test_a_closure_that_would_sweep_into_the_table_is_rejected():
     # plan raises the hand off the grasp it was planned for; the check says so instead
     handle = dict(a_cm=20.0, b_cm=3.5, c_cm=3.5, mass_g=100.0, shape="long", material="plastic", texture="medium")
     check = check_grasp(handle, "wh.bc")
-    assert not check.feasible and "into the table" in check.reason
+    assert not check.feasible and "clears the table only with the hand raised" in check.reason
+
+
+def test_a_wrap_whose_open_fingers_straddle_the_object_on_the_way_in_is_rejected():
+    # a deodorant stick standing up: the open wrap's curved thumb and little finger meet it before
+    # the hand gets to its grasp pose (in the trial the wrist stalls 2 cm short: a timeout)
+    stick = dict(a_cm=14.4, b_cm=6.9, c_cm=6.1, mass_g=276.0, shape="prism", material="plastic", texture="medium")
+    check = check_grasp(stick, "wh.bc")
+    assert not check.feasible and "on its way in" in check.reason
 
 
 def test_first_feasible_skips_classes_the_planner_rejects():

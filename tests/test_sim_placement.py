@@ -47,3 +47,19 @@ def test_antipodal_contacts_need_the_line_between_them_inside_both_friction_cone
     # 5 mm along stays inside a 20 deg cone (14 deg)
     assert _antipodal(thumb, out_thumb, finger + np.array([0.005, 0.0, 0.0]), out_finger, cos_cone)
     assert not _antipodal(thumb, out_thumb, thumb, out_finger, cos_cone)  # one point is no pinch
+
+
+@pytest.mark.parametrize("offset_m, holds", [(0.0, True), (0.002, True), (0.02, False)])
+def test_a_pinch_with_pads_offset_along_the_object_is_predicted_not_to_hold(offset_m, holds):
+    from graspkit.sim.objects import make_object
+    from graspkit.sim.placement import ClosureSamples, _contacts
+    from graspkit.taxonomy import split
+
+    bar = make_object({"a_cm": 8.0, "b_cm": 2.0, "c_cm": 2.0, "mass_g": 50.0, "material": "plastic"})
+    alphas = np.linspace(0.0, 1.0, 5)
+    y = np.linspace(0.04, 0.011, 5)  # two pads closing on the 2 cm faces from either side
+    points = np.stack([np.array([[0.0, -v, 0.0], [offset_m, v, 0.0]]) for v in y])
+    samples = ClosureSamples(alphas=alphas, points=points, radii=np.full(2, 0.002), finger=np.array([0, 1]),
+                             pad=np.array([True, True]), fingers=("thumb", "index"))
+    got = _contacts(split("rp.b"), bar, samples, np.zeros(3), np.eye(3), 1)
+    assert got.holds is holds

@@ -74,6 +74,9 @@ class WristPlan:
     pregrasp_position_m: np.ndarray
     orientation_xyzw: np.ndarray
     approach_dir: np.ndarray  # unit vector of the approach in the world
+    #: the pre-shaped hand keeps `placement.APPROACH_GAP_M` from the (believed) object at 4 points
+    #: of the last `PREGRASP_M` of its way in (the table is not checked; set before any raise)
+    clear_path: bool = True
 
 
 def closure_width_cm(gc: GraspClass, dims_cm: tuple[float, float, float]) -> float:
@@ -85,7 +88,7 @@ def raised(plan: WristPlan, dz_m: float) -> WristPlan:
     """The same plan with both wrist positions raised by ``dz_m``."""
     up = np.array([0.0, 0.0, dz_m])
     return WristPlan(plan.grasp_position_m + up, plan.pregrasp_position_m + up, plan.orientation_xyzw,
-                     plan.approach_dir)
+                     plan.approach_dir, plan.clear_path)
 
 
 def quat_from_matrix(m: np.ndarray) -> np.ndarray:

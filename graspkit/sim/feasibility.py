@@ -5,10 +5,11 @@ the object as the robot believes it (its planning dimensions, resting at its nom
 scores every presentation: the pre-shaped hand clears the object, the object rests stably, and
 the thumb and an opposing finger meet it with their pads inside the friction cone (a pinch also
 on a squeeze line inside both cones, the antipodal test). The check also rejects a plan whose
-closure would sweep more than `placement.RAISE_TOLERANCE_M` into the table: the trial then lifts
-the hand off the pose the grasp was planned for (a wrap's fingers passing under a handle that
-lies on the table); such plans held in 7 of 42 development trials, against 56 of 71 that
-needed no raise. A robot can run the same check before it commits to a class;
+closure clears the table only if the hand is raised more than `placement.RAISE_TOLERANCE_M`
+off the pose the grasp was planned for (a wrap's fingers passing under a handle that lies on
+the table; in a development sweep over the eligible KB objects, seed 0, such plans held in 7
+of 42 trials, against 56 of 71 that needed no raise), and a plan whose pre-shaped hand finds
+no clear way in (`approach.WristPlan.clear_path`, checked for the chosen presentation only). A robot can run the same check before it commits to a class;
 `first_feasible` does, in the order of the predicted probabilities, which is the rule
 ``graspkit plan`` and notebook 07 use ("the most probable class the planner predicts to hold").
 
@@ -126,7 +127,10 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
             return GraspCheck(grasp_class, False, str(exc))
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
         if grasp.score[3] < 0:  # the closure runs into the table unless the hand is raised off its plan
-            failed.append(f"the closure sweeps {-grasp.score[3] * 100 + RAISE_TOLERANCE_M * 100:.1f} cm into the table")
+            raise_cm = (RAISE_TOLERANCE_M - grasp.score[3]) * 100
+            failed.append(f"the closure clears the table only with the hand raised {raise_cm:.1f} cm off its plan")
+        if not grasp.wrist.clear_path:
+            failed.append("the pre-shaped hand runs into the object on its way in")
         grip = None
         if gc.type in PINCH_TYPES:
             believed = believed_object(spec)

@@ -31,7 +31,8 @@ the best combination, comparing in order:
 Pre-shape (the paper's d_start): the hand may start its closure from alpha > 0; the widest
 start (smallest alpha of `PRESHAPE_ALPHAS`) whose best combination meets 1-4 is used. The hand
 comes straight down from `PREGRASP_M` above, unless that runs the pre-shaped hand into the
-object, then along the line from its palm to the object.
+object, then along the line from its palm to the object; when that line is not clear either
+(open fingers curving round the object they straddle), the plan says so (`WristPlan.clear_path`).
 """
 
 from __future__ import annotations
@@ -220,10 +221,13 @@ def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: n
 def _antipodal(p1: np.ndarray, n1: np.ndarray, p2: np.ndarray, n2: np.ndarray, cos_cone: float) -> bool:
     """Two-contact force closure (Nguyen's antipodal test): the line between the contacts lies
     inside the friction cone of both inward normals (-n, n outward), so the squeeze along it
-    cannot turn the object out of the grip. Contacts closer than 1 mm count as one point."""
+    cannot turn the object out of the grip. Contact points are those of the hand's collision
+    samples (`hand_points`: capsule axes every 1 cm, closure steps of `SAMPLE_STEP`), so the test
+    is conservative for thin parallel faces, where the allowed offset along the face is only
+    thickness x tan(cone). Coincident points (under 0.1 mm apart) are no pinch."""
     line = p2 - p1
     dist = float(np.linalg.norm(line))
-    if dist < 1e-3:
+    if dist < 1e-4:
         return False
     line /= dist
     n2 = n2 / max(float(np.linalg.norm(n2)), 1e-12)
@@ -292,12 +296,12 @@ def _approach(obj: SimObject, samples: ClosureSamples, x: np.ndarray, rot_hand: 
     palm_line /= max(np.linalg.norm(palm_line), 1e-9)
     if palm_line[2] > 0:  # never come up from below
         palm_line = palm_line * np.array([1.0, 1.0, -1.0])
-    approach = palm_line
+    approach, clear = palm_line, False
     for cand in (np.array([0.0, 0.0, -1.0]), palm_line):
         gaps = [_min_gap(obj, samples, centre + rot_hand.T @ (cand * s * PREGRASP_M), rot_oh, a_pre)
                 for s in (1.0, 0.75, 0.5, 0.25)]
         if min(gaps) >= APPROACH_GAP_M:
-            approach = cand
+            approach, clear = cand, True
             break
     return WristPlan(grasp_position_m=x, pregrasp_position_m=x - approach * PREGRASP_M,
-                     orientation_xyzw=quat_from_matrix(rot_hand), approach_dir=approach)
+                     orientation_xyzw=quat_from_matrix(rot_hand), approach_dir=approach, clear_path=clear)
