@@ -9,9 +9,10 @@ closure clears the table only if the hand is raised more than `placement.RAISE_T
 off the pose the grasp was planned for (a wrap's fingers passing under a handle that lies on
 the table; in a development sweep over the eligible KB objects, seed 0, such plans held in 7
 of 42 trials, against 56 of 71 that needed no raise), and a plan whose pre-shaped hand finds
-no clear way in (`approach.WristPlan.clear_path`, checked for the chosen presentation only). A robot can run the same check before it commits to a class;
-`first_feasible` does, in the order of the predicted probabilities, which is the rule
-``graspkit plan`` and notebook 07 use ("the most probable class the planner predicts to hold").
+no clear way in (`approach.WristPlan.clear_path`, checked for the chosen presentation only). A
+robot can run the same check before it commits to a class; `first_feasible` does, in the order
+of the predicted probabilities, which is the rule ``graspkit plan`` and notebook 07 use ("the
+most probable class the planner predicts to hold").
 
 Pinches (the precision types and the lateral pinch wt, which hold the object between two
 virtual fingers only) must also be strong enough: the largest squeeze the actuators can apply

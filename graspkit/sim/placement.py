@@ -212,7 +212,7 @@ def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: n
     opp = [f for f in per_finger[1:] if f[0]]
     # an opposing finger pressing outside the friction cone pushes the object out
     holds = bool(thumb_ok and opp) and all(f[0] is not False for f in per_finger[1:])
-    if holds and not palm:
+    if holds and not palm:  # against the opposing pads' centroid: stricter than the hull for uneven contacts
         holds = _antipodal(thumb_at, thumb_n, np.mean([f[2] for f in opp], axis=0),
                            np.mean([f[3] for f in opp], axis=0), cos_cone)
     return _Contacts(stop, holds, min(thumb_align, max(f[1] for f in opp)) if holds else 0.0, first)
