@@ -127,8 +127,8 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
         except PlanFailure as exc:
             return GraspCheck(grasp_class, False, str(exc))
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
-        if grasp.score[3] < 0:  # the closure runs into the table unless the hand is raised off its plan
-            raise_cm = (RAISE_TOLERANCE_M - grasp.score[3]) * 100
+        if grasp.raise_excess_m > 0:  # the closure runs into the table unless the hand is raised off its plan
+            raise_cm = (RAISE_TOLERANCE_M + grasp.raise_excess_m) * 100
             failed.append(f"the closure clears the table only with the hand raised {raise_cm:.1f} cm off its plan")
         if not grasp.wrist.clear_path:
             failed.append("the pre-shaped hand runs into the object on its way in")

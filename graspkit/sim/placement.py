@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -124,6 +125,12 @@ class GraspPlan:
     lowest_m: float
     score: tuple
 
+    @property
+    def raise_excess_m(self) -> float:
+        """How much more than `RAISE_TOLERANCE_M` the hand must be raised off this plan for the
+        closure to clear the table (0 when it need not)."""
+        return -float(self.score[3])
+
 
 def _in_hand(gc: GraspClass, obj: SimObject, geo: HandGeometry) -> list[tuple[np.ndarray, np.ndarray]]:
     """Candidate (object centre, object->hand rotation) placements in the hand frame."""
@@ -168,6 +175,13 @@ def _sdf_normal(obj: SimObject, p: np.ndarray, h: float = 1e-4) -> np.ndarray:
     return g / max(np.linalg.norm(g), 1e-12)
 
 
+class _FingerContact(NamedTuple):
+    ok: bool | None  # None: the finger never touches; False: it touches but pushes the object out
+    align: float  # |cos| of its contact normal to the closure axis
+    surface: np.ndarray | None  # the touched point of the object (object frame)
+    normal: np.ndarray | None  # the object's outward normal there
+
+
 @dataclass(frozen=True)
 class _Contacts:
     stop: np.ndarray  # (N,) the last sample index each point moves through (its finger's contact)
@@ -193,7 +207,7 @@ def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: n
         mine = samples.finger == k
         hit = touching[:, mine].any(axis=1)
         if not hit.any():
-            per_finger.append((None, 0.0, None, None))  # this finger never touches
+            per_finger.append(_FingerContact(None, 0.0, None, None))
             continue
         a = int(np.argmax(hit))
         stop[mine] = a
@@ -204,18 +218,18 @@ def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: n
             ok = True
         else:  # pinches press with the pads (a lateral pinch presses on the index's side) inside the cone
             ok = bool((samples.pad[idx] or (gc.type == "wt" and k > 0)) and align >= cos_cone)
-        surface = local[a, idx] - normal * (gap[a, idx] + samples.radii[idx])  # the touched point of the object
-        per_finger.append((ok, align, surface, normal))
+        surface = local[a, idx] - normal * (gap[a, idx] + samples.radii[idx])
+        per_finger.append(_FingerContact(ok, align, surface, normal))
     idle = samples.finger < 0
     stop[idle] = max([int(s) for s in stop[~idle]] or [n_alpha - 1])
-    thumb_ok, thumb_align, thumb_at, thumb_n = per_finger[0]
-    opp = [f for f in per_finger[1:] if f[0]]
+    thumb = per_finger[0]
+    opp = [f for f in per_finger[1:] if f.ok]
     # an opposing finger pressing outside the friction cone pushes the object out
-    holds = bool(thumb_ok and opp) and all(f[0] is not False for f in per_finger[1:])
+    holds = bool(thumb.ok and opp) and all(f.ok is not False for f in per_finger[1:])
     if holds and not palm:  # against the opposing pads' centroid: stricter than the hull for uneven contacts
-        holds = _antipodal(thumb_at, thumb_n, np.mean([f[2] for f in opp], axis=0),
-                           np.mean([f[3] for f in opp], axis=0), cos_cone)
-    return _Contacts(stop, holds, min(thumb_align, max(f[1] for f in opp)) if holds else 0.0, first)
+        holds = _antipodal(thumb.surface, thumb.normal, np.mean([f.surface for f in opp], axis=0),
+                           np.mean([f.normal for f in opp], axis=0), cos_cone)
+    return _Contacts(stop, holds, min(thumb.align, max(f.align for f in opp)) if holds else 0.0, first)
 
 
 def _antipodal(p1: np.ndarray, n1: np.ndarray, p2: np.ndarray, n2: np.ndarray, cos_cone: float) -> bool:
