@@ -35,7 +35,7 @@ import numpy as np
 
 from .exceptions import GraspkitError
 from .features import DIMENSIONS, FEATURES, ObjectFeatures, sort_dimensions
-from .taxonomy import CLASSES, split
+from .taxonomy import CLASSES, by_probability, split
 
 
 @dataclass(frozen=True)
@@ -87,7 +87,7 @@ class Planner:
         acquired = ObjectFeatures.from_mapping(self.kb.loc[best["id"]])
         probabilities = self.model.predict_proba([acquired])[0]
         dims, notes = hand_dimensions(parsed.stated, acquired)
-        order = [CLASSES[i] for i in np.argsort(-probabilities, kind="stable")]
+        order = by_probability(probabilities)
         chosen, chosen_by, traj, error = order[0], "argmax", None, None
         if trajectory:
             chosen, chosen_by, traj, error = self._deployable(order, dims)
@@ -178,7 +178,7 @@ def checked(result: PlanResult) -> PlanResult:
     from .hand import plan_closure
     from .sim.feasibility import first_feasible
 
-    order = [CLASSES[i] for i in np.argsort(-result.probabilities, kind="stable")]
+    order = by_probability(result.probabilities)
     chosen, checks = first_feasible(order, _believed_object(result))
     if chosen is None:
         why = next((c.reason for c in checks if c.grasp_class == result.grasp_class), "")

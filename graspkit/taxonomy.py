@@ -64,6 +64,13 @@ class GraspClass:
         return tuple(f"{axis}_cm" for axis in self.dimension)
 
 
+def by_probability(probabilities) -> list[str]:
+    """The nine classes, most probable first (ties keep `CLASSES` order), for probabilities
+    (9,) in `CLASSES` order."""
+    order = sorted(range(len(CLASSES)), key=lambda i: -float(probabilities[i]))
+    return [CLASSES[i] for i in order]
+
+
 def split(name: str) -> GraspClass:
     """Decompose an extended class name into its grasp type h and grasp dimension d."""
     if name not in CLASSES:

@@ -6,6 +6,7 @@ from graspkit.taxonomy import (
     GRASP_CLASSES,
     TYPES,
     YALE_DIMENSIONS,
+    by_probability,
     extended_class,
     split,
 )
@@ -42,3 +43,9 @@ def test_unknown_names_are_errors():
         extended_class("spider grip", "b")
     with pytest.raises(ValueError, match="GraspedDimension"):
         extended_class("tripod", "x")
+
+
+def test_classes_by_probability_most_probable_first_ties_in_class_order():
+    p = [0.0, 0.1, 0.5, 0.1, 0.0, 0.3, 0.0, 0.0, 0.0]
+    assert by_probability(p)[:4] == ["rp.b", "wh.bc", "rc.bc", "rp.c"]
+    assert sorted(by_probability(p)) == sorted(CLASSES)

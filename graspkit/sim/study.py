@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from ..features import FEATURES
-from ..taxonomy import CLASSES
+from ..taxonomy import CLASSES, by_probability
 from .records import TrialOutcome, TrialSpec
 
 #: The paper's success on the real robot over its 10 test objects.
@@ -116,7 +116,7 @@ class HeldOutStrategy:
         if not p.sum() > 0:
             return None
         feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
-        order = [CLASSES[i] for i in np.argsort(-p, kind="stable")]
+        order = by_probability(p)
         chosen, _, _ = first_deployable(order, tuple(float(feats[d]) for d in ("a_cm", "b_cm", "c_cm")))
         return chosen or order[0]
 
@@ -129,7 +129,7 @@ class HeldOutStrategy:
         if not p.sum() > 0:
             return None
         feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
-        chosen, _ = first_feasible([CLASSES[i] for i in np.argsort(-p, kind="stable")], feats)
+        chosen, _ = first_feasible(by_probability(p), feats)
         return chosen or self.predict_deployable(object_id, features)
 
 
@@ -142,7 +142,7 @@ def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_j
     jobs = []
     for oid in object_ids:
         p = strategy.proba(oid)
-        jobs.append((oid, [CLASSES[i] for i in np.argsort(-p, kind="stable")] if p.sum() > 0 else []))
+        jobs.append((oid, by_probability(p) if p.sum() > 0 else []))
     found = Parallel(n_jobs=n_jobs)(delayed(first_feasible)(order, dict(strategy.kb.loc[oid])) for oid, order in jobs)
     return {oid: chosen or strategy.predict_deployable(oid) for (oid, _), (chosen, _) in zip(jobs, found)}
 
