@@ -70,6 +70,8 @@ ROWS: tuple[Row, ...] = (
     Row("07_robot_trials", "success_kb_deployable", "the same, most probable class the hand can size", "–", "≥ 85 %", True),
     Row("07_robot_trials", "success_kb_planned", "the same, most probable class the planner predicts to hold", "–",
         "≥ 85 %", True),
+    Row("07_robot_trials", "kb_oracle_class_success",
+        "ceiling of class choice: eligible objects some class holds (all nine tried, seed 0)", "–", "–", True),
     Row("07_robot_trials", "success_fixed_grasp", "baseline: one fixed power grasp for all", "–", "≤ learned − 15 pts", True),
     Row("07_robot_trials", "success_random_feasible", "baseline: a random human-feasible grasp", "–", "–", True),
 )

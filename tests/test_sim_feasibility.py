@@ -9,7 +9,7 @@ CALCULATOR = dict(a_cm=15.4, b_cm=7.9, c_cm=1.5, mass_g=116.0, shape="thin", mat
 
 def test_a_pinch_across_a_calculator_is_feasible():
     check = check_grasp(CALCULATOR, "rp.b")
-    assert check.feasible and check.reason == ""
+    assert check.feasible and check.reason == "" and check.failures == () and check.planned
     assert check_grasp(CALCULATOR, "rp.b") == check  # deterministic
 
 
@@ -21,6 +21,7 @@ def test_a_pinch_across_a_calculator_is_feasible():
 def test_infeasible_classes_say_why(features, grasp_class, words):
     check = check_grasp(features, grasp_class)
     assert not check.feasible and words in check.reason
+    assert not check.planned and check.failures == ()  # none of these could be planned at all
 
 
 def test_a_closure_that_would_sweep_into_the_table_is_rejected():
@@ -29,6 +30,8 @@ def test_a_closure_that_would_sweep_into_the_table_is_rejected():
     handle = dict(a_cm=20.0, b_cm=3.5, c_cm=3.5, mass_g=100.0, shape="long", material="plastic", texture="medium")
     check = check_grasp(handle, "wh.bc")
     assert not check.feasible and "clears the table only with the hand raised" in check.reason
+    assert check.planned and "; ".join(check.failures) == check.reason  # one phrase per failed criterion
+    assert any("clears the table" in f for f in check.failures)
 
 
 def test_a_wrap_whose_open_fingers_straddle_the_object_on_the_way_in_is_rejected():

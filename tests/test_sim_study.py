@@ -60,3 +60,23 @@ def test_success_table():
     tab = study.success_table([run_trial(spec)] * 2)
     assert tab.loc["x", "trials"] == 2 and tab.loc["x", "success"] == 0.0
     assert tab.loc["x", "failures"] == "invalid_object x2"
+
+
+def test_class_census_checks_and_runs_every_class(data):
+    kb, _ = data
+    rows = kb.set_index("id")
+    census = study.class_census(rows, ["paper-calculator", "ycb-023-wine-glass"], classes=("rp.b", "wh.bc"))
+    assert list(census[["object_id", "grasp_class"]].itertuples(index=False, name=None)) == [
+        ("paper-calculator", "rp.b"), ("paper-calculator", "wh.bc"),
+        ("ycb-023-wine-glass", "rp.b"), ("ycb-023-wine-glass", "wh.bc")]
+    by = census.set_index(["object_id", "grasp_class"])
+    # the check's verdict and its count of failed criteria agree
+    assert by.loc[("paper-calculator", "rp.b"), "feasible"] and by.loc[("paper-calculator", "rp.b"), "failed_criteria"] == 0
+    assert not by.loc[("paper-calculator", "wh.bc"), "feasible"]
+    assert by.loc[("paper-calculator", "wh.bc"), "failed_criteria"] == len(by.loc[("paper-calculator", "wh.bc"), "reason"].split("; "))
+    # a class the hand cannot size to the object is not planned, and its trial says so
+    wide = by.loc[("ycb-023-wine-glass", "wh.bc")]
+    assert not wide["planned"] and pd.isna(wide["failed_criteria"]) and wide["outcome"] == "ik_failed"
+    # the trial is the ordinary one for that class and seed
+    spec = TrialSpec.from_features("paper-calculator", rows.loc["paper-calculator"], "rp.b", seed=0, keep_trace=False)
+    assert by.loc[("paper-calculator", "rp.b"), "outcome"] == run_trial(spec).outcome

@@ -67,12 +67,16 @@ _CHECKS = ("the pre-shaped hand touches the object", "the object cannot rest sta
 class GraspCheck:
     """The planner's verdict on one class: ``feasible``, else ``reason`` says why not.
     ``grip_n``: a pinch's largest squeeze force [N] along the closure axis (None for wraps and
-    for classes that could not be planned)."""
+    for classes that could not be planned). ``failures``: the criteria the plan fails, one
+    phrase each (``reason`` joins them); empty when the class could not be planned at all
+    (``planned`` False: the hand cannot size it, or no approach exists)."""
 
     grasp_class: str
     feasible: bool
     reason: str = ""
     grip_n: float | None = None
+    failures: tuple[str, ...] = ()
+    planned: bool = True
 
 
 def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
@@ -118,14 +122,14 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
         sim_hand = get_hand(hand)
         closure = sim_hand.plan(grasp_class, plan_dims(spec))
     except (InvalidObjectError, PlanningError, ValueError) as exc:
-        return GraspCheck(grasp_class, False, str(exc))
+        return GraspCheck(grasp_class, False, str(exc), planned=False)
     cid = p.connect(p.DIRECT)
     try:
         loaded = sim_hand.load(cid, np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, 0.0, 1.0]))
         try:
             grasp = plan_approach(cid, spec, gc, sim_hand, loaded, closure)
         except PlanFailure as exc:
-            return GraspCheck(grasp_class, False, str(exc))
+            return GraspCheck(grasp_class, False, str(exc), planned=False)
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
         if grasp.raise_excess_m > 0:  # the closure runs into the table unless the hand is raised off its plan
             raise_cm = (RAISE_TOLERANCE_M + grasp.raise_excess_m) * 100
@@ -142,7 +146,7 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
                               f"{carried_g:.0f} g with a {WEIGHT_SAFETY_FACTOR:g}x margin, not {believed.mass_g:g} g")
     finally:
         p.disconnect(physicsClientId=cid)
-    return GraspCheck(grasp_class, not failed, "; ".join(failed), grip)
+    return GraspCheck(grasp_class, not failed, "; ".join(failed), grip, tuple(failed))
 
 
 def first_feasible(classes_in_order: Iterable[str], features: Mapping[str, Any], *,

@@ -211,3 +211,36 @@ def success_table(outcomes: Sequence[TrialOutcome]) -> pd.DataFrame:
         "success": g["success"].mean(),
         "failures": g["outcome"].agg(lambda s: ", ".join(f"{k} x{v}" for k, v in s[s != "success"].value_counts().items())),
     })
+
+
+def _census_rows(object_id: str, features: Mapping[str, Any], classes: Sequence[str], seed: int) -> list[dict]:
+    from .feasibility import check_grasp
+    from .trial import run_trial
+
+    out = []
+    for grasp_class in classes:
+        check = check_grasp(features, grasp_class)
+        trial = run_trial(TrialSpec.from_features(object_id, features, grasp_class, seed=seed, keep_trace=False))
+        out.append({"object_id": object_id, "grasp_class": grasp_class, "feasible": check.feasible,
+                    "planned": check.planned, "failed_criteria": len(check.failures) if check.planned else None,
+                    "reason": check.reason, "outcome": trial.outcome, "success": trial.success})
+    return out
+
+
+def class_census(kb_rows: pd.DataFrame, object_ids: Sequence[str], *, classes: Sequence[str] = CLASSES,
+                 seed: int = 0, n_jobs: int = 1) -> pd.DataFrame:
+    """Every class on every object: the planner's check (`feasibility.check_grasp`) and one
+    trial with the seed. One row per (object, class): ``feasible``, ``planned`` (False: the hand
+    cannot size the class or no approach exists), ``failed_criteria`` (how many of the check's
+    criteria the plan fails; <NA> when not planned), ``reason``, ``outcome``, ``success``.
+
+    What class choice alone can reach: an object some class holds in the trial bounds any rule
+    that picks one class per object (an oracle that has seen the outcomes), and the success by
+    number of failed criteria calibrates the check. ``kb_rows`` is the KB indexed by id."""
+    from joblib import Parallel, delayed
+
+    jobs = Parallel(n_jobs=n_jobs)(delayed(_census_rows)(oid, dict(kb_rows.loc[oid]), tuple(classes), seed)
+                                   for oid in object_ids)
+    frame = pd.DataFrame([row for rows in jobs for row in rows])
+    frame["failed_criteria"] = frame["failed_criteria"].astype("Int64")  # <NA>: not planned
+    return frame
