@@ -76,7 +76,12 @@ class GraspCheck:
     reason: str = ""
     grip_n: float | None = None
     failures: tuple[str, ...] = ()
-    planned: bool = True
+
+    @property
+    def planned(self) -> bool:
+        """Whether the class could be planned at all (a verdict from the criteria, not a sizing
+        or approach failure)."""
+        return self.feasible or bool(self.failures)
 
 
 def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
@@ -122,14 +127,14 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
         sim_hand = get_hand(hand)
         closure = sim_hand.plan(grasp_class, plan_dims(spec))
     except (InvalidObjectError, PlanningError, ValueError) as exc:
-        return GraspCheck(grasp_class, False, str(exc), planned=False)
+        return GraspCheck(grasp_class, False, str(exc))
     cid = p.connect(p.DIRECT)
     try:
         loaded = sim_hand.load(cid, np.array([0.0, 0.0, 1.0]), np.array([0.0, 0.0, 0.0, 1.0]))
         try:
             grasp = plan_approach(cid, spec, gc, sim_hand, loaded, closure)
         except PlanFailure as exc:
-            return GraspCheck(grasp_class, False, str(exc), planned=False)
+            return GraspCheck(grasp_class, False, str(exc))
         failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
         if grasp.raise_excess_m > 0:  # the closure runs into the table unless the hand is raised off its plan
             raise_cm = (RAISE_TOLERANCE_M + grasp.raise_excess_m) * 100
