@@ -2,7 +2,7 @@
 
 Before a trial runs, `graspkit.sim.planning.plan_approach` replays the planned closure against
 the object as the robot believes it (its planning dimensions, resting at its nominal place) and
-scores every presentation: the pre-shaped hand clears the object, the object rests stably, and
+scores every stable presentation: the pre-shaped hand clears the object, the closure axis is level, and
 the thumb and an opposing finger meet it with their pads inside the friction cone (a pinch also
 on a squeeze line inside both cones, the antipodal test). The check also rejects a plan whose
 closure clears the table only if the hand is raised more than `placement.RAISE_TOLERANCE_M`
@@ -59,7 +59,7 @@ GRAVITY_M_S2 = 9.81
 #: Grasp types that hold the object between two virtual fingers only.
 PINCH_TYPES = ("rp", "rc", "wt")
 
-_CHECKS = ("the pre-shaped hand touches the object", "the object cannot rest stably in that presentation",
+_CHECKS = ("the pre-shaped hand touches the object", "no stable presentation puts the closure axis level",
            "the fingertips are not predicted to hold it")
 
 

@@ -6,7 +6,9 @@ grasp centre g (precision; a deep object may also sit deeper, so that the finger
 `PINCH_DEPTH_M` in from the face they reach over) or pressed against the palm (power: its palm
 axis along the palm normal, `PALM_GAP_M` off the palm). Precision grasps may still roll the
 object about u (`N_ROLL` angles). The object may rest on the table in any of its 24
-axis-aligned orientations; together these fix the wrist pose.
+axis-aligned orientations in which it is stable (the narrow side of the face it rests on >=
+`STABLE_RATIO` x its height; a plate stood on its edge would topple on a real table, though the
+simulation, exactly balanced, would keep it up); together these fix the wrist pose.
 
 For each placement the closure is replayed kinematically against the (believed) object: every
 finger moves along the planned path until one of its links touches (`ClosureSamples`), which
@@ -14,8 +16,7 @@ predicts where each finger meets the object and with what contact normal. `plan_
 the best combination, comparing in order:
 
 1. the pre-shaped hand (see below) clears the object by `PRESHAPE_GAP_M`;
-2. the object rests stably (the narrow side of its face >= `STABLE_RATIO` x its height) with
-   its closure axis level (one virtual finger cannot be under it);
+2. the object's closure axis is level (one virtual finger cannot be under it);
 3. the grasp is predicted to hold: the thumb and an opposing finger touch the object, with
    their distal pads and contact normals within the friction cone of the closure axis, and no
    opposing finger touches it otherwise (precision), or anywhere (power); a precision grip must
@@ -253,8 +254,10 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
     j_close = AXES.index(PRESENTATION[gc.name].closes)
     rots = np.array(ORIENTATIONS)  # (24, 3, 3) object -> world
     heights = np.array([extent_along(obj, r, np.array([0.0, 0.0, -1.0])) for r in rots])
-    good_rest = (np.array([_base_width(obj, r) for r in rots]) >= STABLE_RATIO * 2 * heights) & (
-        np.abs(rots[:, 2, j_close]) < 0.5)
+    # only presentations the object keeps on a real table (its largest face down always is one)
+    stable = np.array([_base_width(obj, r) for r in rots]) >= STABLE_RATIO * 2 * heights
+    rots, heights = rots[stable], heights[stable]
+    level = np.abs(rots[:, 2, j_close]) < 0.5
     lows = np.array([0.0] if PRESENTATION[gc.name].palm else [LOW_GRIP, 0.0])
     placements = [(c, r, _contacts(gc, obj, samples, c, r, j_close)) for c, r in _in_hand(gc, obj, geo)]
     cache: dict[tuple, _Contacts] = {}
@@ -275,7 +278,7 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
             excess = np.round(np.maximum(0.0, deficit - RAISE_TOLERANCE_M), 4)
             cols = (np.round(x_z, 4), np.broadcast_to(lows > 0, x_z.shape),
                     np.broadcast_to(-np.round(heights, 3)[:, None], x_z.shape), -excess,
-                    np.broadcast_to(good_rest[:, None], x_z.shape))
+                    np.broadcast_to(level[:, None], x_z.shape))
             r, l_ = divmod(int(np.lexsort([c.ravel() for c in cols])[-1]), len(lows))
             # the hand ends up this far above the plan: re-predict the contacts there
             shift = float(deficit[r, l_] - lows[l_] * heights[r])
@@ -285,7 +288,7 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
                 cache[key_c] = cont if abs(shift) < 5e-4 else _contacts(gc, obj, samples, centre - up_in_hand * shift,
                                                                        rot_oh, j_close)
             c2 = cache[key_c]
-            key = (bool(clear), bool(good_rest[r]), c2.holds, -float(excess[r, l_]), -round(float(heights[r]), 3),
+            key = (bool(clear), bool(level[r]), c2.holds, -float(excess[r, l_]), -round(float(heights[r]), 3),
                    bool(lows[l_] > 0), round(c2.alignment, 2), round(float(x_z[r, l_]), 4))
             if best is None or key > best[0]:
                 rot_hand = rots[r] @ rot_oh.T
