@@ -2,7 +2,7 @@
 
 import pytest
 
-from graspkit.sim.feasibility import check_grasp, first_feasible
+from graspkit.sim.feasibility import CRITERIA, check_grasp, first_feasible
 
 CALCULATOR = dict(a_cm=15.4, b_cm=7.9, c_cm=1.5, mass_g=116.0, shape="thin", material="plastic", texture="smooth")
 
@@ -32,6 +32,18 @@ def test_a_closure_that_would_sweep_into_the_table_is_rejected():
     assert not check.feasible and "clears the table only with the hand raised" in check.reason
     assert check.planned and "; ".join(check.failures) == check.reason  # one phrase per failed criterion
     assert any("clears the table" in f for f in check.failures)
+    # the same criteria by name, and by how much the hand must be raised
+    assert len(check.failed) == len(check.failures) and "table_raise" in check.failed
+    assert set(check.failed) <= set(CRITERIA) and check.raise_excess_cm > 0
+    row = check.as_row()
+    assert row["fails_table_raise"] and row["failed_criteria"] == len(check.failed) and row["carry_ratio"] is None
+
+
+def test_a_pinch_reports_what_its_squeeze_carries():
+    light, heavy = check_grasp(CALCULATOR, "rp.b"), check_grasp({**CALCULATOR, "mass_g": 5000.0}, "rp.b")
+    assert light.carry_ratio > 1.0 and light.raise_excess_cm == 0.0 and light.failed == ()
+    assert heavy.carry_ratio == pytest.approx(light.carry_ratio * 116.0 / 5000.0)
+    assert not heavy.feasible and heavy.failed == ("grip_too_weak",)
 
 
 def test_a_wrap_whose_open_fingers_straddle_the_object_on_the_way_in_is_rejected():

@@ -8,6 +8,7 @@ import pytest
 from graspkit.kb import load_kb
 from graspkit.labels import load_labels
 from graspkit.sim import TrialSpec, run_trial, study
+from graspkit.sim.feasibility import CRITERIA
 from graspkit.sim.render import render_trial
 from graspkit.taxonomy import CLASSES
 
@@ -74,6 +75,12 @@ def test_class_census_checks_and_runs_every_class(data):
     assert by.loc[("paper-calculator", "rp.b"), "feasible"] and by.loc[("paper-calculator", "rp.b"), "failed_criteria"] == 0
     assert not by.loc[("paper-calculator", "wh.bc"), "feasible"]
     assert by.loc[("paper-calculator", "wh.bc"), "failed_criteria"] == len(by.loc[("paper-calculator", "wh.bc"), "reason"].split("; "))
+    # one flag per criterion, as many set as the count; a pinch's carry ratio, none for a wrap
+    flags = by[[f"fails_{c}" for c in CRITERIA]]
+    planned = by["planned"].to_numpy()
+    assert (flags.sum(axis=1)[planned] == by["failed_criteria"][planned].astype(int)).all()
+    assert by.loc[("paper-calculator", "rp.b"), "carry_ratio"] >= 1.0
+    assert pd.isna(by.loc[("paper-calculator", "wh.bc"), "carry_ratio"])
     # a class the hand cannot size to the object is not planned, and its trial says so
     wide = by.loc[("ycb-023-wine-glass", "wh.bc")]
     assert not wide["planned"] and pd.isna(wide["failed_criteria"]) and wide["outcome"] == "ik_failed"

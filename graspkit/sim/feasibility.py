@@ -61,6 +61,8 @@ PINCH_TYPES = ("rp", "rc", "wt")
 
 _CHECKS = ("the pre-shaped hand touches the object", "no stable presentation puts the closure axis level",
            "the fingertips are not predicted to hold it")
+#: Short names of the check's criteria, in the order `GraspCheck.failed` lists them.
+CRITERIA = ("preshape_touches", "axis_not_level", "tips_miss", "table_raise", "blocked_way_in", "grip_too_weak")
 
 
 @dataclass(frozen=True)
@@ -69,19 +71,32 @@ class GraspCheck:
     ``grip_n``: a pinch's largest squeeze force [N] along the closure axis (None for wraps and
     for classes that could not be planned). ``failures``: the criteria the plan fails, one
     phrase each (``reason`` joins them); empty when the class could not be planned at all
-    (``planned`` False: the hand cannot size it, or no approach exists)."""
+    (``planned`` False: the hand cannot size it, or no approach exists). ``failed``: the same
+    criteria by their `CRITERIA` names. ``carry_ratio``: the mass a pinch's squeeze carries with
+    the safety margin over the object's mass (>= 1 passes). ``raise_excess_cm``: how much more
+    than the tolerance the hand must be raised for the closure to clear the table."""
 
     grasp_class: str
     feasible: bool
     reason: str = ""
     grip_n: float | None = None
     failures: tuple[str, ...] = ()
+    failed: tuple[str, ...] = ()
+    carry_ratio: float | None = None
+    raise_excess_cm: float = 0.0
 
     @property
     def planned(self) -> bool:
         """Whether the class could be planned at all (a verdict from the criteria, not a sizing
         or approach failure)."""
         return self.feasible or bool(self.failures)
+
+    def as_row(self) -> dict[str, Any]:
+        """The verdict as flat columns (`study.class_census`, `graspkit.sim.selection`)."""
+        return {"feasible": self.feasible, "planned": self.planned,
+                "failed_criteria": len(self.failures) if self.planned else None,
+                **{f"fails_{name}": name in self.failed for name in CRITERIA},
+                "carry_ratio": self.carry_ratio, "raise_excess_cm": self.raise_excess_cm, "reason": self.reason}
 
 
 def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
@@ -135,23 +150,27 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
             grasp = plan_approach(cid, spec, gc, sim_hand, loaded, closure)
         except PlanFailure as exc:
             return GraspCheck(grasp_class, False, str(exc))
-        failed = [why for ok, why in zip(grasp.score[:3], _CHECKS) if not ok]
+        failed = [(name, why) for ok, name, why in zip(grasp.score[:3], CRITERIA, _CHECKS) if not ok]
         if grasp.raise_excess_m > 0:  # the closure runs into the table unless the hand is raised off its plan
             raise_cm = (RAISE_TOLERANCE_M + grasp.raise_excess_m) * 100
-            failed.append(f"the closure clears the table only with the hand raised {raise_cm:.1f} cm off its plan")
+            failed.append(("table_raise", f"the closure clears the table only with the hand raised {raise_cm:.1f} cm "
+                                          "off its plan"))
         if not grasp.wrist.clear_path:
-            failed.append("the pre-shaped hand runs into the object on its way in")
-        grip = None
+            failed.append(("blocked_way_in", "the pre-shaped hand runs into the object on its way in"))
+        grip = carry = None
         if gc.type in PINCH_TYPES:
             believed = believed_object(spec)
             grip = squeeze_capacity_n(cid, loaded, sim_hand, closure, gc, believed)
             carried_g = 2 * believed.lateral_friction * grip / GRAVITY_M_S2 * 1000 / WEIGHT_SAFETY_FACTOR
+            carry = carried_g / believed.mass_g
             if carried_g < believed.mass_g:
-                failed.append(f"a {grip:.1f} N squeeze (mu {believed.lateral_friction:.2f}) carries "
-                              f"{carried_g:.0f} g with a {WEIGHT_SAFETY_FACTOR:g}x margin, not {believed.mass_g:g} g")
+                failed.append(("grip_too_weak", f"a {grip:.1f} N squeeze (mu {believed.lateral_friction:.2f}) carries "
+                              f"{carried_g:.0f} g with a {WEIGHT_SAFETY_FACTOR:g}x margin, not {believed.mass_g:g} g"))
     finally:
         p.disconnect(physicsClientId=cid)
-    return GraspCheck(grasp_class, not failed, "; ".join(failed), grip, tuple(failed))
+    return GraspCheck(grasp_class, not failed, "; ".join(why for _, why in failed), grip,
+                      tuple(why for _, why in failed), tuple(name for name, _ in failed), carry,
+                      max(0.0, grasp.raise_excess_m) * 100)
 
 
 def first_feasible(classes_in_order: Iterable[str], features: Mapping[str, Any], *,

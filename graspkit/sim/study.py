@@ -221,9 +221,8 @@ def _census_rows(object_id: str, features: Mapping[str, Any], classes: Sequence[
     for grasp_class in classes:
         check = check_grasp(features, grasp_class)
         trial = run_trial(TrialSpec.from_features(object_id, features, grasp_class, seed=seed, keep_trace=False))
-        out.append({"object_id": object_id, "grasp_class": grasp_class, "feasible": check.feasible,
-                    "planned": check.planned, "failed_criteria": len(check.failures) if check.planned else None,
-                    "reason": check.reason, "outcome": trial.outcome, "success": trial.success})
+        out.append({"object_id": object_id, "grasp_class": grasp_class, **check.as_row(), "outcome": trial.outcome,
+                    "success": trial.success})
     return out
 
 
@@ -232,7 +231,9 @@ def class_census(kb_rows: pd.DataFrame, object_ids: Sequence[str], *, classes: S
     """Every class on every object: the planner's check (`feasibility.check_grasp`) and one
     trial with the seed. One row per (object, class): ``feasible``, ``planned`` (False: the hand
     cannot size the class or no approach exists), ``failed_criteria`` (how many of the check's
-    criteria the plan fails; <NA> when not planned), ``reason``, ``outcome``, ``success``.
+    criteria the plan fails; <NA> when not planned), one ``fails_<criterion>`` flag per
+    `feasibility.CRITERIA`, ``carry_ratio``, ``raise_excess_cm`` (`GraspCheck`), ``reason``,
+    ``outcome``, ``success``.
 
     What class choice alone can reach: an object some class holds in the trial bounds any rule
     that picks one class per object (an oracle that has seen the outcomes), and the success by

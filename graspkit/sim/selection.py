@@ -1,0 +1,113 @@
+"""Which class will hold? A success model learned from simulated trials.
+
+The planner's check (`graspkit.sim.feasibility`) is a hand-written verdict: pass or fail on a
+list of kinematic criteria. The class census (`study.class_census`: every class on every
+eligible object, its check and one trial) is also a training set for a learned verdict: the
+probability that a class's trial succeeds, from the check's criteria and margins, the object's
+size, mass and friction, and the learned human prior P^(class | object). The learned choice
+executes, per object, the class with the highest predicted success.
+
+The model (`SuccessModel`, scikit-learn's histogram gradient boosting, fixed settings, no early
+stopping, so a fit is deterministic) is always evaluated held out: `held_out_choices` splits
+the objects into folds and predicts each object's classes with the model fitted on the other
+folds' objects only, so no object's own trials are in the data its choice was learned from.
+The trials are of one seed (one draw of the localization error); the notebook re-runs the
+chosen classes on other seeds, which the model has seen for no object.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ..taxonomy import CLASSES
+from .feasibility import CRITERIA
+from .objects import make_object
+from .records import TrialSpec
+
+KINDS = ("box", "cylinder", "sphere")
+FEATURE_COLUMNS = (
+    *(f"is_{c}" for c in CLASSES), "prior", "planned", "failed_criteria", *(f"fails_{c}" for c in CRITERIA),
+    "log_carry_ratio", "raise_excess_cm", "a_cm", "b_cm", "c_cm", "log_mass_g", "friction", *(f"is_{k}" for k in KINDS),
+)
+
+
+def design_row(features: Mapping[str, Any], grasp_class: str, check: Mapping[str, Any], prior: float) -> dict[str, float]:
+    """The model's inputs for one (object, class): the object's KB ``features``, the class's
+    check as columns (`feasibility.GraspCheck.as_row`) and the human prior P^(class | object)."""
+    obj = make_object(TrialSpec.from_features("row", features, grasp_class).features())
+    planned = bool(check["planned"])
+    carry = check.get("carry_ratio")
+    row = {f"is_{c}": float(c == grasp_class) for c in CLASSES}
+    row.update(prior=float(prior), planned=float(planned),
+               failed_criteria=float(check["failed_criteria"]) if planned else -1.0,
+               **{f"fails_{c}": float(bool(check[f"fails_{c}"])) for c in CRITERIA},
+               log_carry_ratio=float(np.log(carry)) if carry is not None and carry > 0 else np.nan,
+               raise_excess_cm=float(check["raise_excess_cm"]),
+               a_cm=float(obj.dims_cm[0]), b_cm=float(obj.dims_cm[1]), c_cm=float(obj.dims_cm[2]),
+               log_mass_g=float(np.log(obj.mass_g)), friction=float(obj.lateral_friction),
+               **{f"is_{k}": float(obj.kind == k) for k in KINDS})
+    return row
+
+
+def design_matrix(census: pd.DataFrame, kb_rows: pd.DataFrame, prior: Callable[[str], np.ndarray]) -> pd.DataFrame:
+    """`FEATURE_COLUMNS` for every census row (same index). ``kb_rows``: the KB indexed by id;
+    ``prior(object_id)``: P^(class | object) over `CLASSES` (e.g. `study.HeldOutStrategy.proba`)."""
+    priors = {oid: np.asarray(prior(oid), dtype=float) for oid in census["object_id"].unique()}
+    rows = [design_row(dict(kb_rows.loc[r["object_id"]]), r["grasp_class"], r,
+                       priors[r["object_id"]][CLASSES.index(r["grasp_class"])])
+            for r in census.to_dict(orient="records")]
+    return pd.DataFrame(rows, index=census.index, columns=list(FEATURE_COLUMNS))
+
+
+class SuccessModel:
+    """P(trial succeeds | design row): ``fit(X, y)`` / ``predict_proba(X)`` like scikit-learn
+    (columns ``[P(fail), P(success)]``), so another classifier swaps in with ``estimator=``."""
+
+    def __init__(self, estimator: Any = None):
+        if estimator is None:
+            from sklearn.ensemble import HistGradientBoostingClassifier
+
+            estimator = HistGradientBoostingClassifier(max_depth=3, learning_rate=0.05, max_iter=200,
+                                                       early_stopping=False, random_state=0)
+        self.estimator = estimator
+
+    def fit(self, X: pd.DataFrame, y: Sequence[bool]) -> SuccessModel:
+        y = np.asarray(y, dtype=bool)
+        if len(np.unique(y)) < 2:
+            raise ValueError(f"SuccessModel.fit needs both successes and failures, got {len(y)} rows of {bool(y[0])}"
+                             if len(y) else "SuccessModel.fit got no rows")
+        self.estimator.fit(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float), y)
+        return self
+
+    def predict_proba(self, X: pd.DataFrame) -> np.ndarray:
+        return self.estimator.predict_proba(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float))
+
+
+def object_folds(object_ids: Sequence[str], n_folds: int, seed: int) -> dict[str, int]:
+    """A grouped split: each object in one of ``n_folds`` folds, shuffled with ``seed``."""
+    ids = sorted(set(object_ids))
+    if not 2 <= n_folds <= len(ids):
+        raise ValueError(f"need 2 <= n_folds <= {len(ids)} objects, got n_folds={n_folds}")
+    order = np.random.default_rng(seed).permutation(len(ids))
+    return {ids[i]: f for f, part in enumerate(np.array_split(order, n_folds)) for i in part}
+
+
+def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int = 5, seed: int = 0,
+                     model: Callable[[], SuccessModel] = SuccessModel) -> tuple[pd.DataFrame, pd.Series]:
+    """Each object's class with the highest held-out predicted success (ties: the higher human
+    prior). Returns (one row per object: ``grasp_class``, ``p_success``, ``fold``) and the
+    out-of-fold P(success) of every census row."""
+    fold = census["object_id"].map(object_folds(census["object_id"], n_folds, seed))
+    p_success = pd.Series(np.nan, index=census.index, name="p_success")
+    for k in range(n_folds):
+        train, test = fold != k, fold == k
+        fitted = model().fit(design[train], census.loc[train, "success"])
+        p_success[test] = fitted.predict_proba(design[test])[:, 1]
+    ranked = census.assign(p_success=p_success, prior=design["prior"], fold=fold).sort_values(
+        ["object_id", "p_success", "prior"], ascending=[True, False, False], kind="stable")
+    best = ranked.groupby("object_id", sort=False).head(1).set_index("object_id")
+    return best[["grasp_class", "p_success", "fold"]], p_success
