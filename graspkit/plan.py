@@ -20,7 +20,9 @@ Choices where the paper is silent:
   virtual-finger model), the next most probable class that can is used, and the output says
   so (``chosen_by``);
 - before executing (``--simulate``), the robot checks the plan: the most probable class that
-  the trial planner predicts to hold on the believed object is executed (`checked`).
+  the trial planner predicts to hold on the believed object is executed (`checked`); with
+  ``--census FILE.csv``, the class a success model learned from simulated trials predicts most
+  likely to hold (`selected`, notebook 07 measures both rules).
 """
 
 from __future__ import annotations
@@ -156,6 +158,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--simulate", action="store_true", help="execute the grasp in pybullet and report the outcome")
     parser.add_argument("--preview", metavar="FILE.html", help="write a meshcat preview of the final grasp")
     parser.add_argument("--seed", type=int, default=0, help="simulation seed (default 0)")
+    parser.add_argument("--census", metavar="FILE.csv",
+                        help="with --simulate, execute the class a success model fitted on this class census predicts "
+                             "most likely to hold (notebook 07 writes figures/07_robot_trials_census.csv) instead of "
+                             "the most probable class the planner's check passes")
 
 
 def _believed_object(result: PlanResult) -> dict[str, Any]:
@@ -191,6 +197,25 @@ def checked(result: PlanResult) -> PlanResult:
                    trajectory=plan_closure(chosen, result.hand_dims_cm), trajectory_error=None)
 
 
+def selected(result: PlanResult, census_csv: str) -> PlanResult:
+    """The plan the robot executes with a learned success model (`graspkit.sim.selection`):
+    every class is checked on the believed object, the model fitted on the census's trials
+    (``census_csv``, written by notebook 07) scores each with its check and prior, and the class
+    most likely to hold is executed, with its closure."""
+    from dataclasses import replace
+
+    from .hand import plan_closure
+    from .sim import selection
+
+    model = selection.SuccessModel().fit(*selection.load_training(census_csv))
+    chosen, p_success = selection.choose(model, _believed_object(result), result.probabilities)
+    result = replace(result, chosen_by=f"success model: {p_success[CLASSES.index(chosen)]:.2f} predicted to hold "
+                     f"({result.grasp_class}: {p_success[CLASSES.index(result.grasp_class)]:.2f})")
+    if chosen == result.grasp_class:
+        return result
+    return replace(result, grasp_class=chosen, trajectory=plan_closure(chosen, result.hand_dims_cm), trajectory_error=None)
+
+
 def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
     """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in
     (`_believed_object`). Deterministic for a seed; failures are outcomes."""
@@ -209,7 +234,7 @@ def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
 def _one(planner: Planner, text: str, args: argparse.Namespace) -> PlanResult:
     result = planner.plan(text)
     if args.simulate:
-        result = checked(result)
+        result = selected(result, args.census) if args.census else checked(result)
         result = PlanResult(**{**result.__dict__, "simulation": simulate(result, args.seed)})
     return result
 
@@ -217,6 +242,8 @@ def _one(planner: Planner, text: str, args: argparse.Namespace) -> PlanResult:
 def run(args: argparse.Namespace) -> int:
     if args.jsonl == (args.text is not None):
         raise GraspkitError("give one description as TEXT, or --jsonl with descriptions on stdin")
+    if args.census and not args.simulate:
+        raise GraspkitError("--census chooses the class to execute: it needs --simulate")
     planner = Planner()
     if not args.jsonl:
         result = _one(planner, args.text, args)

@@ -1,5 +1,6 @@
 """graspkit plan: description -> matched object -> grasp class -> AR10 joint trajectory."""
 
+import argparse
 import json
 import subprocess
 import sys
@@ -105,3 +106,25 @@ def test_when_no_class_passes_the_check_the_plan_says_why(planner):
     assert len(notes) == 1, pen.notes
     assert "fingertips are not predicted to hold it" in notes[0]  # the executed class's failed criterion
     assert f"note: {notes[0]}" in readable(pen)
+
+
+def test_a_census_trained_success_model_chooses_the_class_to_execute(planner, tmp_path):
+    from test_sim_selection import fake_census, uniform_prior
+
+    from graspkit.exceptions import GraspkitError
+    from graspkit.kb import load_kb
+    from graspkit.plan import add_arguments, run, selected
+    from graspkit.sim import selection
+
+    kb = load_kb().set_index("id")
+    kb = kb[kb["rigidity"] == "rigid"].head(40)
+    census = fake_census(kb, holds="rc.bc", informative_check=False)  # only the class tells success apart
+    path = tmp_path / "census.csv"
+    selection.design_matrix(census, kb, uniform_prior).assign(success=census["success"]).to_csv(path, index=False)
+    result = selected(planner.plan(CALCULATOR), str(path))
+    assert result.grasp_class == "rc.bc" and float(result.chosen_by.split()[2]) > 0.9
+    assert result.trajectory is not None and result.trajectory_error is None
+    parser = argparse.ArgumentParser()
+    add_arguments(parser)
+    with pytest.raises(GraspkitError, match="needs --simulate"):
+        run(parser.parse_args(["--census", str(path), "a tennis ball"]))

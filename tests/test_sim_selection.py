@@ -4,6 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from graspkit.exceptions import DataValidationError
 from graspkit.kb import load_kb
 from graspkit.sim import selection
 from graspkit.sim.feasibility import CRITERIA, GraspCheck
@@ -16,17 +17,17 @@ def kb_rows():
     return kb[kb["rigidity"] == "rigid"].head(40)  # >= 20 training successes per fold (min_samples_leaf)
 
 
-def fake_census(kb_rows: pd.DataFrame, holds: str) -> pd.DataFrame:
-    """Every class on every object; a class's check passes and its trial succeeds iff it is ``holds``
-    (no simulation)."""
+def fake_census(kb_rows: pd.DataFrame, holds: str, informative_check: bool = True) -> pd.DataFrame:
+    """Every class on every object; a class's trial succeeds iff it is ``holds``, and its check
+    passes iff it succeeds (``informative_check``) or always (no simulation)."""
     out = []
     for oid in kb_rows.index:
         for c in CLASSES:
-            ok = c == holds
+            ok = c == holds or not informative_check
             check = GraspCheck(c, ok, "" if ok else "x", 5.0, () if ok else ("x",), () if ok else ("tips_miss",),
                                2.0 if ok else 0.5)
-            out.append({"object_id": oid, "grasp_class": c, **check.as_row(), "outcome": "success" if ok else "drop",
-                        "success": ok})
+            out.append({"object_id": oid, "grasp_class": c, **check.as_row(),
+                        "outcome": "success" if c == holds else "drop", "success": c == holds})
     return pd.DataFrame(out)
 
 
@@ -86,3 +87,23 @@ def test_held_out_choices_never_train_on_the_object_they_choose_for(kb_rows):
     assert (best["grasp_class"] == "wh.bc").all() and best.index.is_unique
     again, p2 = selection.held_out_choices(census, design, n_folds=4, seed=0)
     assert again.equals(best) and p2.equals(p)  # deterministic
+
+
+def test_training_data_round_trips_and_bad_files_name_the_cell(kb_rows, tmp_path):
+    census = fake_census(kb_rows, holds="rp.b")
+    design = selection.design_matrix(census, kb_rows, uniform_prior)
+    good = tmp_path / "census.csv"
+    design.assign(object_id=census["object_id"], success=census["success"]).to_csv(good, index=False)
+    X, y = selection.load_training(str(good))
+    assert list(X.columns) == list(selection.FEATURE_COLUMNS) and (y == census["success"].to_numpy()).all()
+    assert np.allclose(X.fillna(-9).to_numpy(), design.fillna(-9).to_numpy())
+    with pytest.raises(DataValidationError, match="no such file"):
+        selection.load_training(str(tmp_path / "absent.csv"))
+    design.drop(columns=["prior"]).assign(success=True).to_csv(tmp_path / "short.csv", index=False)
+    with pytest.raises(DataValidationError, match="column 'prior'"):
+        selection.load_training(str(tmp_path / "short.csv"))
+    bad = design.assign(success=census["success"]).astype(object)
+    bad.loc[bad.index[2], "a_cm"] = "long"
+    bad.to_csv(tmp_path / "bad.csv", index=False)
+    with pytest.raises(DataValidationError, match=r"row 3, column 'a_cm': 'long' is not a number"):
+        selection.load_training(str(tmp_path / "bad.csv"))

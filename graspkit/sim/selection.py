@@ -111,3 +111,47 @@ def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int
         ["object_id", "p_success", "prior"], ascending=[True, False, False], kind="stable")
     best = ranked.groupby("object_id", sort=False).head(1).set_index("object_id")
     return best[["grasp_class", "p_success", "fold"]], p_success
+
+
+def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str, np.ndarray]:
+    """Check every class on one object (``features`` as the robot believes them; ``prior``:
+    P^(class | object) over `CLASSES`) and return the class with the highest predicted success
+    (ties: the higher prior) and the predictions over `CLASSES`."""
+    from .feasibility import check_grasp
+
+    design = pd.DataFrame([design_row(features, c, check_grasp(features, c).as_row(), prior[i])
+                           for i, c in enumerate(CLASSES)], columns=list(FEATURE_COLUMNS))
+    p_success = model.predict_proba(design)[:, 1]
+    best = max(range(len(CLASSES)), key=lambda i: (p_success[i], prior[i]))
+    return CLASSES[best], p_success
+
+
+def load_training(path: str) -> tuple[pd.DataFrame, np.ndarray]:
+    """The design rows and outcomes a `SuccessModel` is fitted on, from a CSV with
+    `FEATURE_COLUMNS` and ``success`` (notebook 07 writes ``figures/07_robot_trials_census.csv``).
+    Bad files raise `DataValidationError` naming the row and column."""
+    from ..exceptions import DataValidationError
+
+    try:
+        frame = pd.read_csv(path)
+    except FileNotFoundError:
+        raise DataValidationError(path, None, None, "no such file (notebook 07 writes "
+                                  "figures/07_robot_trials_census.csv)") from None
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise DataValidationError(path, None, None, f"not a CSV file ({exc})") from None
+    missing = [c for c in (*FEATURE_COLUMNS, "success") if c not in frame.columns]
+    if missing:
+        raise DataValidationError(path, None, missing[0], f"missing column(s): {', '.join(missing)}")
+    for column in ("success", *FEATURE_COLUMNS):
+        values = frame[column]
+        if column == "success":
+            bad = ~values.isin([True, False, "True", "False"])
+        else:
+            numeric = pd.to_numeric(values, errors="coerce")
+            bad = numeric.isna() & (values.notna() | (column != "log_carry_ratio"))
+        if bad.any():
+            i = int(np.flatnonzero(bad.to_numpy())[0])
+            want = "True or False" if column == "success" else "a number"
+            raise DataValidationError(path, i + 1, column, f"{values.iloc[i]!r} is not {want}")
+    success = frame["success"].map({True: True, False: False, "True": True, "False": False}).to_numpy(dtype=bool)
+    return frame[list(FEATURE_COLUMNS)].apply(pd.to_numeric), success
