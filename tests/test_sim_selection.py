@@ -1,5 +1,8 @@
 """The learned success model: its inputs, held-out folds, and that it learns what the trials show."""
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -107,3 +110,13 @@ def test_training_data_round_trips_and_bad_files_name_the_cell(kb_rows, tmp_path
     bad.to_csv(tmp_path / "bad.csv", index=False)
     with pytest.raises(DataValidationError, match=r"row 3, column 'a_cm': 'long' is not a number"):
         selection.load_training(str(tmp_path / "bad.csv"))
+
+
+def test_the_committed_census_is_this_models_training_data():
+    # notebook 07 writes it; a change to FEATURE_COLUMNS without re-running the notebook fails here
+    root = Path(__file__).resolve().parents[1] / "figures"
+    X, y = selection.load_training(str(root / "07_robot_trials_census.csv"))
+    summary = json.loads((root / "07_robot_trials.json").read_text())
+    assert len(X) == len(CLASSES) * summary["kb_eligible"] and not summary["quick"]
+    held = pd.read_csv(root / "07_robot_trials_census.csv").groupby("object_id")["success"].any()
+    assert held.mean() == pytest.approx(summary["kb_oracle_class_success"])
