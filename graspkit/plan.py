@@ -28,6 +28,7 @@ Choices where the paper is silent:
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import sys
 from dataclasses import dataclass, field
@@ -197,18 +198,28 @@ def checked(result: PlanResult) -> PlanResult:
                    trajectory=plan_closure(chosen, result.hand_dims_cm), trajectory_error=None)
 
 
+@functools.lru_cache(maxsize=4)
+def _success_model(census_csv: str):
+    from .sim import selection
+
+    return selection.SuccessModel().fit(*selection.load_training(census_csv))  # once per file (--jsonl)
+
+
 def selected(result: PlanResult, census_csv: str) -> PlanResult:
     """The plan the robot executes with a learned success model (`graspkit.sim.selection`):
-    every class is checked on the believed object, the model fitted on the census's trials
-    (``census_csv``, written by notebook 07) scores each with its check and prior, and the class
-    most likely to hold is executed, with its closure."""
+    every class is checked on the believed object, the model fitted on all of the census's
+    trials (``census_csv``, written by notebook 07) scores each with its check and the plan's
+    prior, and the plannable class most likely to hold is executed, with its closure (`checked`
+    when the hand can plan no class). Notebook 07 measures this rule held out by object; for an
+    object of the census itself the model here has seen its trials."""
     from dataclasses import replace
 
     from .hand import plan_closure
     from .sim import selection
 
-    model = selection.SuccessModel().fit(*selection.load_training(census_csv))
-    chosen, p_success = selection.choose(model, _believed_object(result), result.probabilities)
+    chosen, p_success = selection.choose(_success_model(census_csv), _believed_object(result), result.probabilities)
+    if chosen is None:
+        return checked(result)
     result = replace(result, chosen_by=f"success model: {p_success[CLASSES.index(chosen)]:.2f} predicted to hold "
                      f"({result.grasp_class}: {p_success[CLASSES.index(result.grasp_class)]:.2f})")
     if chosen == result.grasp_class:

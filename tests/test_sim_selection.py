@@ -10,7 +10,7 @@ import pytest
 from graspkit.exceptions import DataValidationError
 from graspkit.kb import load_kb
 from graspkit.sim import selection
-from graspkit.sim.feasibility import CRITERIA, GraspCheck
+from graspkit.sim.feasibility import CRITERIA, GraspCheck, check_grasp
 from graspkit.taxonomy import CLASSES
 
 
@@ -90,6 +90,41 @@ def test_held_out_choices_never_train_on_the_object_they_choose_for(kb_rows):
     assert (best["grasp_class"] == "wh.bc").all() and best.index.is_unique
     again, p2 = selection.held_out_choices(census, design, n_folds=4, seed=0)
     assert again.equals(best) and p2.equals(p)  # deterministic
+    with pytest.raises(ValueError, match="census's index"):
+        selection.held_out_choices(census, design.iloc[::-1], n_folds=4)
+
+
+def test_held_out_choices_pick_only_classes_the_hand_can_plan(kb_rows):
+    census = fake_census(kb_rows, holds="wh.bc")
+    # the class that holds elsewhere cannot be planned on the first object: never chosen there
+    first = census["object_id"] == kb_rows.index[0]
+    census.loc[first & (census["grasp_class"] == "wh.bc"), "planned"] = False
+    census.loc[first & (census["grasp_class"] == "wh.bc"), "failed_criteria"] = None
+    census.loc[first & (census["grasp_class"] == "wh.bc"), "fails_tips_miss"] = False
+    design = selection.design_matrix(census, kb_rows, uniform_prior)
+    best, _ = selection.held_out_choices(census, design, n_folds=4, seed=0)
+    assert best.loc[kb_rows.index[0], "grasp_class"] != "wh.bc"
+    assert (best["grasp_class"].drop(kb_rows.index[0]) == "wh.bc").all()
+    # an object on which no class can be planned still gets one (its trial records the failure)
+    census.loc[first, "planned"] = False
+    best, _ = selection.held_out_choices(census, selection.design_matrix(census, kb_rows, uniform_prior), n_folds=4)
+    assert kb_rows.index[0] in best.index
+
+
+def test_the_prior_breaks_ties():
+    class Flat(selection.SuccessModel):
+        def predict_proba(self, X):
+            return np.tile([0.5, 0.5], (len(X), 1))
+
+    prior = np.linspace(0.0, 1.0, len(CLASSES))[::-1] / 4.5  # the first class most probable
+    cube = dict(a_cm=4.0, b_cm=4.0, c_cm=4.0, mass_g=60.0, shape="compact", material="wood", texture="smooth")
+    plannable = [c for c in CLASSES if check_grasp(cube, c).planned]
+    picks = []
+    for pr in (prior, prior[::-1]):
+        chosen, p = selection.choose(Flat(), cube, pr)
+        assert (p == 0.5).all() and chosen == max(plannable, key=lambda c: pr[CLASSES.index(c)])
+        picks.append(chosen)
+    assert picks[0] != picks[1]
 
 
 def test_training_data_round_trips_and_bad_files_name_the_cell(kb_rows, tmp_path):
@@ -105,16 +140,25 @@ def test_training_data_round_trips_and_bad_files_name_the_cell(kb_rows, tmp_path
     design.drop(columns=["prior"]).assign(success=True).to_csv(tmp_path / "short.csv", index=False)
     with pytest.raises(DataValidationError, match="column 'prior'"):
         selection.load_training(str(tmp_path / "short.csv"))
-    bad = design.assign(success=census["success"]).astype(object)
-    bad.loc[bad.index[2], "a_cm"] = "long"
-    bad.to_csv(tmp_path / "bad.csv", index=False)
-    with pytest.raises(DataValidationError, match=r"row 3, column 'a_cm': 'long' is not a number"):
-        selection.load_training(str(tmp_path / "bad.csv"))
+    for value, words in (("long", "'long' is not a finite number"), (None, "an empty cell is not a finite number"),
+                         ("inf", "inf is not a finite number")):
+        bad = design.assign(success=census["success"]).astype(object)
+        bad.loc[bad.index[2], "a_cm"] = value
+        bad.to_csv(tmp_path / "bad.csv", index=False)
+        with pytest.raises(DataValidationError, match=rf"row 3, column 'a_cm': {words}"):
+            selection.load_training(str(tmp_path / "bad.csv"))
+    design.assign(success=True).to_csv(tmp_path / "one.csv", index=False)
+    with pytest.raises(DataValidationError, match="column 'success': a success model needs successes and failures"):
+        selection.load_training(str(tmp_path / "one.csv"))
+    with pytest.raises(DataValidationError, match="cannot be read"):
+        selection.load_training(str(tmp_path))  # a directory
 
 
 def test_the_committed_census_is_this_models_training_data():
     # notebook 07 writes it; a change to FEATURE_COLUMNS without re-running the notebook fails here
     root = Path(__file__).resolve().parents[1] / "figures"
+    header = pd.read_csv(root / "07_robot_trials_census.csv", nrows=0).columns
+    assert list(header) == [*selection.FEATURE_COLUMNS, "object_id", "grasp_class", "success"]
     X, y = selection.load_training(str(root / "07_robot_trials_census.csv"))
     summary = json.loads((root / "07_robot_trials.json").read_text())
     assert len(X) == len(CLASSES) * summary["kb_eligible"] and not summary["quick"]

@@ -45,7 +45,8 @@ def design_row(features: Mapping[str, Any], grasp_class: str, check: Mapping[str
     row.update(prior=float(prior), planned=float(planned),
                failed_criteria=float(check["failed_criteria"]) if planned else -1.0,
                **{f"fails_{c}": float(bool(check[f"fails_{c}"])) for c in CRITERIA},
-               log_carry_ratio=float(np.log(carry)) if carry is not None and carry > 0 else np.nan,
+               # NaN: no squeeze to rate (a wrap, or not planned); a zero squeeze is log(1e-6), not NaN
+               log_carry_ratio=float(np.log(max(carry, 1e-6))) if carry is not None else np.nan,
                raise_excess_cm=float(check["raise_excess_cm"]),
                a_cm=float(obj.dims_cm[0]), b_cm=float(obj.dims_cm[1]), c_cm=float(obj.dims_cm[2]),
                log_mass_g=float(np.log(obj.mass_g)), friction=float(obj.lateral_friction),
@@ -98,31 +99,42 @@ def object_folds(object_ids: Sequence[str], n_folds: int, seed: int) -> dict[str
 
 def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int = 5, seed: int = 0,
                      model: Callable[[], SuccessModel] = SuccessModel) -> tuple[pd.DataFrame, pd.Series]:
-    """Each object's class with the highest held-out predicted success (ties: the higher human
-    prior). Returns (one row per object: ``grasp_class``, ``p_success``, ``fold``) and the
-    out-of-fold P(success) of every census row."""
+    """Each object's class with the highest held-out predicted success among the classes the
+    hand can plan on it (all classes when it can plan none; ties: the higher human prior).
+    Returns (one row per object: ``grasp_class``, ``p_success``, ``fold``) and the out-of-fold
+    P(success) of every census row. ``design`` is `design_matrix` of ``census`` (same index)."""
+    if not design.index.equals(census.index):
+        raise ValueError("design must have the census's index (design_matrix(census, ...))")
     fold = census["object_id"].map(object_folds(census["object_id"], n_folds, seed))
     p_success = pd.Series(np.nan, index=census.index, name="p_success")
     for k in range(n_folds):
-        train, test = fold != k, fold == k
-        fitted = model().fit(design[train], census.loc[train, "success"])
-        p_success[test] = fitted.predict_proba(design[test])[:, 1]
-    ranked = census.assign(p_success=p_success, prior=design["prior"], fold=fold).sort_values(
-        ["object_id", "p_success", "prior"], ascending=[True, False, False], kind="stable")
+        train, test = (fold != k).to_numpy(), (fold == k).to_numpy()
+        fitted = model().fit(design[train], census["success"][train])
+        p_success.iloc[np.flatnonzero(test)] = fitted.predict_proba(design[test])[:, 1]
+    planned = census["planned"].astype(bool)
+    any_planned = planned.groupby(census["object_id"]).transform("any")
+    ranked = census.assign(p_success=p_success, prior=design["prior"], fold=fold, eligible=planned | ~any_planned)
+    ranked = ranked[ranked["eligible"]].sort_values(["object_id", "p_success", "prior"], ascending=[True, False, False],
+                                                    kind="stable")
     best = ranked.groupby("object_id", sort=False).head(1).set_index("object_id")
     return best[["grasp_class", "p_success", "fold"]], p_success
 
 
-def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str, np.ndarray]:
+def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str | None, np.ndarray]:
     """Check every class on one object (``features`` as the robot believes them; ``prior``:
-    P^(class | object) over `CLASSES`) and return the class with the highest predicted success
-    (ties: the higher prior) and the predictions over `CLASSES`."""
+    P^(class | object) over `CLASSES`) and return the plannable class with the highest
+    predicted success (ties: the higher prior; None when the hand can plan no class) and the
+    predictions over `CLASSES` (as `held_out_choices` ranks them)."""
     from .feasibility import check_grasp
 
-    design = pd.DataFrame([design_row(features, c, check_grasp(features, c).as_row(), prior[i])
-                           for i, c in enumerate(CLASSES)], columns=list(FEATURE_COLUMNS))
+    checks = [check_grasp(features, c) for c in CLASSES]
+    design = pd.DataFrame([design_row(features, c, chk.as_row(), prior[i]) for i, (c, chk) in
+                           enumerate(zip(CLASSES, checks))], columns=list(FEATURE_COLUMNS))
     p_success = model.predict_proba(design)[:, 1]
-    best = max(range(len(CLASSES)), key=lambda i: (p_success[i], prior[i]))
+    plannable = [i for i, chk in enumerate(checks) if chk.planned]
+    if not plannable:
+        return None, p_success
+    best = max(plannable, key=lambda i: (p_success[i], prior[i]))
     return CLASSES[best], p_success
 
 
@@ -139,6 +151,8 @@ def load_training(path: str) -> tuple[pd.DataFrame, np.ndarray]:
                                   "figures/07_robot_trials_census.csv)") from None
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise DataValidationError(path, None, None, f"not a CSV file ({exc})") from None
+    except OSError as exc:  # a directory, no permission
+        raise DataValidationError(path, None, None, f"cannot be read ({exc.strerror or exc})") from None
     missing = [c for c in (*FEATURE_COLUMNS, "success") if c not in frame.columns]
     if missing:
         raise DataValidationError(path, None, missing[0], f"missing column(s): {', '.join(missing)}")
@@ -146,12 +160,17 @@ def load_training(path: str) -> tuple[pd.DataFrame, np.ndarray]:
         values = frame[column]
         if column == "success":
             bad = ~values.isin([True, False, "True", "False"])
-        else:
+        else:  # finite numbers; only log_carry_ratio may be empty (no squeeze to rate)
             numeric = pd.to_numeric(values, errors="coerce")
-            bad = numeric.isna() & (values.notna() | (column != "log_carry_ratio"))
+            bad = ~np.isfinite(numeric) & (values.notna() | (column != "log_carry_ratio"))
         if bad.any():
             i = int(np.flatnonzero(bad.to_numpy())[0])
-            want = "True or False" if column == "success" else "a number"
-            raise DataValidationError(path, i + 1, column, f"{values.iloc[i]!r} is not {want}")
+            want = "True or False" if column == "success" else "a finite number"
+            value = values.iloc[i]
+            cell = "an empty cell" if pd.isna(value) else repr(value) if isinstance(value, str) else str(value)
+            raise DataValidationError(path, i + 1, column, f"{cell} is not {want}")
     success = frame["success"].map({True: True, False: False, "True": True, "False": False}).to_numpy(dtype=bool)
+    if success.all() or not success.any():
+        raise DataValidationError(path, None, "success", f"a success model needs successes and failures; the "
+                                  f"{len(success)} rows hold {int(success.sum())} successes")
     return frame[list(FEATURE_COLUMNS)].apply(pd.to_numeric), success
