@@ -5,14 +5,15 @@ list of kinematic criteria. The class census (`study.class_census`: every class 
 eligible object, its check and one trial) is also a training set for a learned verdict: the
 probability that a class's trial succeeds, from the check's criteria and margins, the object's
 size, mass and friction, and the learned human prior P^(class | object). The learned choice
-executes, per object, the class with the highest predicted success.
+executes, per object, the class with the highest predicted success among those the hand can
+plan on it.
 
 The model (`SuccessModel`, scikit-learn's histogram gradient boosting, fixed settings, no early
 stopping, so a fit is deterministic) is always evaluated held out: `held_out_choices` splits
 the objects into folds and predicts each object's classes with the model fitted on the other
 folds' objects only, so no object's own trials are in the data its choice was learned from.
-The trials are of one seed (one draw of the localization error); the notebook re-runs the
-chosen classes on other seeds, which the model has seen for no object.
+The trials are of one seed (one draw of the localization error, the same for every object);
+the notebook re-runs the chosen classes on another seed, which no training trial used.
 """
 
 from __future__ import annotations
