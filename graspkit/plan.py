@@ -209,22 +209,27 @@ def selected(result: PlanResult, census_csv: str) -> PlanResult:
     """The plan the robot executes with a learned success model (`graspkit.sim.selection`):
     every class is checked on the believed object, the model fitted on all of the census's
     trials (``census_csv``, written by notebook 07) scores each with its check and the plan's
-    prior, and the plannable class most likely to hold is executed, with its closure (`checked`
-    when the hand can plan no class). Notebook 07 measures this rule held out by object; for an
-    object of the census itself the model here has seen its trials."""
+    prior, and the plannable class most likely to hold is executed, with its closure (the class
+    most likely to hold when the hand can plan none; its trial then records why). Notebook 07
+    measures this rule held out by object; for an object of the census itself the model here
+    has seen its trials."""
     from dataclasses import replace
 
     from .hand import plan_closure
     from .sim import selection
 
     chosen, p_success = selection.choose(_success_model(census_csv), _believed_object(result), result.probabilities)
-    if chosen is None:
-        return checked(result)
     result = replace(result, chosen_by=f"success model: {p_success[CLASSES.index(chosen)]:.2f} predicted to hold "
                      f"({result.grasp_class}: {p_success[CLASSES.index(result.grasp_class)]:.2f})")
     if chosen == result.grasp_class:
         return result
-    return replace(result, grasp_class=chosen, trajectory=plan_closure(chosen, result.hand_dims_cm), trajectory_error=None)
+    from .hand import HandError
+
+    try:
+        return replace(result, grasp_class=chosen, trajectory=plan_closure(chosen, result.hand_dims_cm),
+                       trajectory_error=None)
+    except HandError as exc:  # no class is plannable: the trial records ik_failed
+        return replace(result, grasp_class=chosen, trajectory=None, trajectory_error=str(exc))
 
 
 def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
@@ -276,6 +281,10 @@ def run(args: argparse.Namespace) -> int:
             out = _one(planner, text, args).to_json()
         except GraspkitError as exc:
             print(f"graspkit plan: line {lineno}: {exc}", file=sys.stderr)
-            out, status = {"query": text, "error": str(exc)}, 2
+            out, status = {"query": text, "error": str(exc)}, max(status, 2)
+        except Exception as exc:  # a bug on one line must not lose the lines after it
+            msg = f"internal error: {type(exc).__name__}: {exc}"
+            print(f"graspkit plan: line {lineno}: {msg}", file=sys.stderr)
+            out, status = {"query": text, "error": msg}, 3  # 3: a bug, 2: bad input
         print(json.dumps(out), flush=True)
     return status

@@ -1,6 +1,7 @@
 """graspkit plan: description -> matched object -> grasp class -> AR10 joint trajectory."""
 
 import argparse
+import io
 import json
 import subprocess
 import sys
@@ -128,3 +129,29 @@ def test_a_census_trained_success_model_chooses_the_class_to_execute(planner, tm
     add_arguments(parser)
     with pytest.raises(GraspkitError, match="needs --simulate"):
         run(parser.parse_args(["--census", str(path), "a tennis ball"]))
+
+
+def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
+    from graspkit import plan
+
+    class Result:
+        def __init__(self, text):
+            self.text = text
+
+        def to_json(self):
+            return {"query": self.text, "grasp_class": "rp.b"}
+
+    def one(planner, text, args):
+        if text == "bad":
+            raise RuntimeError("a bug")
+        return Result(text)
+
+    monkeypatch.setattr(plan, "Planner", lambda: None)
+    monkeypatch.setattr(plan, "_one", one)
+    monkeypatch.setattr(sys, "stdin", io.StringIO("first\nbad\nlast\n"))
+    args = argparse.Namespace(jsonl=True, text=None, census=None, simulate=False, preview=None, json=True, seed=0)
+    assert plan.run(args) == 3
+    out, err = capsys.readouterr()
+    rows = [json.loads(x) for x in out.splitlines()]
+    assert [r["query"] for r in rows] == ["first", "bad", "last"] and "grasp_class" in rows[2]
+    assert rows[1]["error"] == "internal error: RuntimeError: a bug" and "line 2" in err

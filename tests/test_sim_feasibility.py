@@ -60,3 +60,15 @@ def test_first_feasible_skips_classes_the_planner_rejects():
     assert all(not c.feasible for c in checks[:-1]) and checks[-1].feasible
     none, tried = first_feasible(["xx.y"], CALCULATOR)
     assert none is None and len(tried) == 1
+
+
+def test_an_unexpected_error_is_a_verdict_not_a_crash(monkeypatch):
+    from graspkit.sim import feasibility
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a bug in the planner")
+
+    monkeypatch.setattr(feasibility, "plan_approach", broken)
+    check = check_grasp(CALCULATOR, "rp.c")
+    assert not check.feasible and not check.planned
+    assert "internal error: RuntimeError: a bug in the planner" in check.reason

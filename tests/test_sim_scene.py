@@ -35,3 +35,19 @@ def test_custom_physics():
     with Scene(PhysicsParams(solver_iterations=20, gravity_m_s2=0.0)) as scene:
         params = p.getPhysicsEngineParameters(physicsClientId=scene.client)
         assert params["numSolverIterations"] == 20 and params["gravityAccelerationZ"] == 0.0
+
+
+def test_a_failed_set_up_closes_its_client(monkeypatch):
+    before = _connections()
+
+    def broken(self):
+        raise RuntimeError("no table")
+
+    monkeypatch.setattr(Scene, "_make_table", broken)
+    with pytest.raises(RuntimeError, match="no table"):
+        Scene()
+    assert _connections() == before
+
+
+def _connections() -> int:
+    return sum(p.getConnectionInfo(i)["isConnected"] for i in range(16))

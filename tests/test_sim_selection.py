@@ -164,3 +164,18 @@ def test_the_committed_census_is_this_models_training_data():
     assert len(X) == len(CLASSES) * summary["kb_eligible"] and not summary["quick"]
     held = pd.read_csv(root / "07_robot_trials_census.csv").groupby("object_id")["success"].any()
     assert held.mean() == pytest.approx(summary["kb_oracle_class_success"])
+
+
+def test_choose_ranks_every_class_when_the_hand_can_plan_none(monkeypatch):
+    from graspkit.sim import feasibility
+
+    monkeypatch.setattr(feasibility, "check_grasp", lambda features, c: GraspCheck(c, False, "cannot size it"))
+
+    class Favour(selection.SuccessModel):  # predicts success only for wt.c
+        def predict_proba(self, X):
+            p = (X["is_wt.c"].to_numpy() == 1).astype(float)
+            return np.stack([1 - p, p], axis=1)
+
+    cube = dict(a_cm=4.0, b_cm=4.0, c_cm=4.0, mass_g=60.0, shape="compact", material="wood", texture="smooth")
+    chosen, p = selection.choose(Favour(), cube, [1 / 9] * 9)
+    assert chosen == "wt.c" and p[CLASSES.index("wt.c")] == 1.0  # as held_out_choices ranks such objects

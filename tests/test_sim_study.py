@@ -87,3 +87,18 @@ def test_class_census_checks_and_runs_every_class(data):
     # the trial is the ordinary one for that class and seed
     spec = TrialSpec.from_features("paper-calculator", rows.loc["paper-calculator"], "rp.b", seed=0, keep_trace=False)
     assert by.loc[("paper-calculator", "rp.b"), "outcome"] == run_trial(spec).outcome
+
+
+def test_description_plans_size_the_hand_like_graspkit_plan(data):
+    """Stated sizes first, the recalled object's for the rest (never the parser's guesses)."""
+    kb, labels = data
+    st = study.HeldOutStrategy(kb, labels, k=4, seed=0)
+    texts = pd.DataFrame({"object_id": ["paper-water-bottle"] * 2,
+                          "text": ["a stainless steel water bottle, 30 cm tall", "   "]})
+    plans = study.description_plans(texts, kb, st, ["paper-water-bottle"])
+    said, empty = plans.iloc[0], plans.iloc[1]
+    recalled = kb.set_index("id").loc[said["matched_id"]]
+    assert said["plan_a_cm"] == 30.0
+    assert (said["plan_b_cm"], said["plan_c_cm"]) == (recalled["b_cm"], recalled["c_cm"])
+    assert pd.isna(empty["matched_id"]) and pd.isna(empty["grasp_class"])  # nothing to match: no plan
+    assert len(study.description_specs(plans, kb)) == 1

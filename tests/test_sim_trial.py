@@ -88,3 +88,27 @@ def test_leadscrew_ratchet_is_deterministic_and_keeps_the_grip(held):
     assert out.outcome == "success", out.detail
     assert run_trial(spec).same_as(out)
     assert not out.same_as(held)  # it is a different actuator model, not a no-op
+
+
+def test_an_unexpected_error_is_a_recorded_outcome_not_a_crash(monkeypatch):
+    from graspkit.sim import trial
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("a bug in the state machine")
+
+    monkeypatch.setattr(trial, "_execute", broken)
+    out = run_trial(block())
+    assert out.outcome == "internal_error" and not out.success
+    assert "RuntimeError: a bug in the state machine" in out.detail and out.outcome in FAILURE_REASONS
+
+
+def test_sensor_and_trace_periods_need_not_divide_each_other():
+    out = run_trial(block(params=TrialParams(sensor_period_steps=10, trace_period_steps=3)))
+    assert out.outcome in ("success", "slip", "drop"), out.detail
+    assert out.trace is not None and np.all(np.isfinite(out.trace.object_pos_m))
+
+
+@pytest.mark.parametrize("field, value", [("sensor_period_steps", 0), ("trace_period_steps", 2.5)])
+def test_periods_must_be_whole_positive_steps(field, value):
+    with pytest.raises(ValueError, match=field):
+        TrialParams(**{field: value})

@@ -10,8 +10,10 @@ Modules: `objects` (primitives, mass, friction table), `scene` (the DIRECT world
 `placement` and `planning` (where the object sits in the hand, how it rests on the table, how
 the wrist approaches), `trial` and `motion` (the state machine and its running state),
 `records` (specs and outcomes), `batch` (parallel trials with joblib, KB sweeps), `hands` /
-`ar10` / `gripper` (the hands a trial can drive), `render` (pictures), `study` (the
-robot-trial experiments of notebook 07).
+`ar10` / `gripper` (the hands a trial can drive), `feasibility` (the planner's check of a class
+before it runs, `graspkit plan --simulate`), `selection` (a success model learned from the
+class census, `--census`), `render` (pictures), `study` (the robot-trial experiments of
+notebook 07).
 """
 
 from .batch import Sweep, eligibility, eligible_objects, outcomes_frame, run_trials, sweep_kb, sweep_specs

@@ -43,7 +43,8 @@ PALM_GAP_M = 0.004
 PREGRASP_M = 0.06
 #: Every hand pose of the closure must stay this far [m] above the table: the table's height
 #: is known and the arm repeats to 0.1 mm; every millimetre lets a round pad reach lower on a thin
-#: object lying there (3 mm held 46.3 % of the eligible KB objects in a development sweep, 1 mm 48.2 %).
+#: object lying there (1 mm held 1.9 points more of the eligible KB objects than 3 mm in a
+#: development sweep, before objects rested only in stable presentations).
 TABLE_CLEARANCE_M = 0.001
 
 

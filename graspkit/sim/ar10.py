@@ -102,9 +102,11 @@ class AR10Hand:
         press = np.asarray(preset.topology.close_rad, dtype=float)
         if TUCK_IDLE and split(grasp_class).type in ("rp", "rc"):
             # fingers a precision grasp does not use are curled out of the way, as a human's are
-            idle = [j for f in FINGERS if f not in preset.moving_fingers for j in FINGER_CHANNELS[f]]
-            path[:, idle] = np.array(TUCKED_RAD * 5)[idle]
-            press[idle] = path[-1, idle]
+            for finger in FINGERS:
+                if finger not in preset.moving_fingers:
+                    channels = list(FINGER_CHANNELS[finger])  # (MCP, PIP)
+                    path[:, channels] = TUCKED_RAD
+                    press[channels] = TUCKED_RAD
         opposing = tuple(f for f in FINGERS if f == "thumb" or f in preset.opposing)
         return Closure(angles_rad=path, active_fingers=opposing, d_vf_mm=d_vf, press_rad=press,
                        moving_fingers=preset.moving_fingers)

@@ -20,7 +20,7 @@ from .scene import PhysicsParams
 from .trial import run_trial
 
 #: Objects the hand can be asked to hold (this project's choice, see `eligibility`).
-MAX_WIDTH_CM = 9.0  # b: the widest closure among the AR10 presets' size ranges (wc.abc, 90 mm)
+MAX_WIDTH_CM = 9.0  # b: the widest closure among the AR10 presets' size ranges (wc.abc, to 88 mm), rounded up
 MIN_THICKNESS_CM = 0.2  # c: thinner than this lies flat on the table, out of the fingers' reach
 MAX_LENGTH_CM = 40.0  # a: longer objects do not fit between the hand and the table
 MAX_MASS_G = 1000.0  # the Yale records cap masses here; the AR10 has no published payload

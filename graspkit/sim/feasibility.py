@@ -7,8 +7,8 @@ the thumb and an opposing finger meet it with their pads inside the friction con
 on a squeeze line inside both cones, the antipodal test). The check also rejects a plan whose
 closure clears the table only if the hand is raised more than `placement.RAISE_TOLERANCE_M`
 off the pose the grasp was planned for (a wrap's fingers passing under a handle that lies on
-the table; in a development sweep over the eligible KB objects, seed 0, such plans held in 7
-of 42 trials, against 56 of 71 that needed no raise), and a plan whose pre-shaped hand finds
+the table; notebook 07's class census gives success by the number of failed criteria), and a
+plan whose pre-shaped hand finds
 no clear way in (`approach.WristPlan.clear_path`, checked for the chosen presentation only). A
 robot can run the same check before it commits to a class; `first_feasible` does, in the order
 of the predicted probabilities, which is the rule ``graspkit plan`` and notebook 07 use ("the
@@ -59,7 +59,7 @@ GRAVITY_M_S2 = 9.81
 #: Grasp types that hold the object between two virtual fingers only.
 PINCH_TYPES = ("rp", "rc", "wt")
 
-_CHECKS = ("the pre-shaped hand touches the object", "no stable presentation puts the closure axis level",
+_CHECKS = ("the pre-shaped hand touches the object", "the chosen presentation does not put the closure axis level",
            "the fingertips are not predicted to hold it")
 #: Short names of the check's criteria, in the order `GraspCheck.failed` lists them.
 CRITERIA = ("preshape_touches", "axis_not_level", "tips_miss", "table_raise", "blocked_way_in", "grip_too_weak")
@@ -133,7 +133,17 @@ def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Clo
 def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
                 plan_dims_cm: tuple[float, float, float] | None = None, hand: str = "ar10") -> GraspCheck:
     """Plan ``grasp_class`` on an object (a_cm, b_cm, c_cm, mass_g, shape, material, texture)
-    and report whether the planner predicts the grasp to hold (module docstring)."""
+    and report whether the planner predicts the grasp to hold (module docstring). Never raises
+    for one class: an unexpected error is a verdict (not feasible, not planned) naming it, so a
+    sweep over classes or objects goes on."""
+    try:
+        return _check(features, grasp_class, plan_dims_cm, hand)
+    except Exception as exc:
+        return GraspCheck(grasp_class, False, f"internal error: {type(exc).__name__}: {exc}")
+
+
+def _check(features: Mapping[str, Any], grasp_class: str, plan_dims_cm: tuple[float, float, float] | None,
+           hand: str) -> GraspCheck:
     spec = TrialSpec.from_features("check", features, grasp_class, plan_dims_cm=plan_dims_cm, hand=hand,
                                    keep_trace=False)
     try:
@@ -150,7 +160,8 @@ def check_grasp(features: Mapping[str, Any], grasp_class: str, *,
             grasp = plan_approach(cid, spec, gc, sim_hand, loaded, closure)
         except PlanFailure as exc:
             return GraspCheck(grasp_class, False, str(exc))
-        failed = [(name, why) for ok, name, why in zip(grasp.score[:3], CRITERIA, _CHECKS) if not ok]
+        s = grasp.score
+        failed = [(name, why) for ok, name, why in zip((s.clear, s.level, s.holds), CRITERIA, _CHECKS) if not ok]
         if grasp.raise_excess_m > 0:  # the closure runs into the table unless the hand is raised off its plan
             raise_cm = (RAISE_TOLERANCE_M + grasp.raise_excess_m) * 100
             failed.append(("table_raise", f"the closure clears the table only with the hand raised {raise_cm:.1f} cm "

@@ -96,7 +96,8 @@ class SimHand(Protocol):
     palm_point_m: tuple[float, float, float]
     #: unit normal of the palm surface in the hand base frame (the power grasps' approach axis)
     palm_normal: tuple[float, float, float]
-    #: a lower and upper joint limit per actuated joint [rad]
+    #: a lower and upper joint limit per actuated joint [rad; a prismatic joint's in m, as in
+    #: pybullet, so the parallel gripper's ``*_rad`` values are travels in metres]
     lower_rad: np.ndarray
     upper_rad: np.ndarray
 

@@ -42,6 +42,9 @@ class TrialRun:
         self.observer = observer
         self.fsr = np.zeros(len(self.fingers))
         self.obj_contact: dict[int, float] = {}
+        # until the first sensor period: trace rows may come first when the periods differ
+        pos, orn = p.getBasePositionAndOrientation(scene.object_id, physicsClientId=self.cid)
+        self.obj_pos, self.obj_orn = np.array(pos), np.array(orn)
         self.rows: list[tuple] = []
         self._squeezing = False
         self.n_joints = closure.angles_rad.shape[1]
@@ -69,7 +72,7 @@ class TrialRun:
             self.orientation), maxForce=self.prm.wrist_max_force_n, physicsClientId=self.cid)
 
     def command_fingers(self, squeeze: bool = False) -> None:
-        q = np.empty(self.n_joints)
+        q = self.closure.at(0.0).astype(float)  # joints no finger owns keep their open pose
         for f in self.fingers:
             idx = list(self.hand.finger_joints[f])
             alpha = self.alpha[f] + (self.prm.squeeze_alpha if squeeze and self.stopped[f] else 0.0)

@@ -3,10 +3,13 @@
 The knowledge base stores three sorted dimensions (a >= b >= c), a coarse shape class and the
 object's name, but no cross-section. The primitive is chosen by `primitive_for`:
 
-- ``sphere`` for a ``radial`` object whose three dimensions agree within 20 %;
-- ``cylinder`` for a ``radial`` object otherwise, or for a name that says the body is round
-  (bottle, can, ball, disk, cap, ...): a *disk* (axis along c, diameter (a+b)/2) when a ~ b,
-  a *rod* (axis along a, diameter (b+c)/2) when b ~ c;
+- a round body is a ``radial`` object or one whose name says it is round (bottle, can, ball,
+  disk, cap, ...); for it, in this order:
+  - ``sphere`` when c >= 0.8 a and it is ``radial`` or its name is a sphere word (ball,
+    orange, ...);
+  - a *disk* ``cylinder`` (axis along c, diameter (a+b)/2) when b >= 0.85 a;
+  - a *rod* ``cylinder`` (axis along a, diameter (b+c)/2) when c >= 0.85 b;
+  - else a box;
 - ``box`` (a x b x c) for everything else, cubes included.
 
 Every primitive is expressed in the object frame whose x, y, z axes are a, b, c, so the rest of

@@ -115,6 +115,19 @@ class ClosureSamples:
     fingers: tuple[str, ...]
 
 
+class PlanScore(NamedTuple):
+    """How `plan_grasp` ranks plans, compared in field order (module docstring, 1-5)."""
+
+    clear: bool  # the pre-shaped hand clears the object
+    level: bool  # the closure axis is level
+    holds: bool  # the predicted contacts hold the object
+    neg_raise_excess_m: float  # minus the raise beyond `RAISE_TOLERANCE_M` the table forces
+    neg_height_m: float  # minus the object's centre height (a larger face down is better)
+    low_grip: bool  # a precision grip `LOW_GRIP` below the centre
+    alignment: float  # the worst contact normal's |cos| to the closure axis
+    wrist_z_m: float  # the wrist's height (higher is better)
+
+
 @dataclass(frozen=True, eq=False)
 class GraspPlan:
     """The chosen presentation: object orientation (xyzw, world), wrist plan, pre-shape alpha,
@@ -124,13 +137,13 @@ class GraspPlan:
     wrist: WristPlan
     pre_alpha: float
     lowest_m: float
-    score: tuple
+    score: PlanScore
 
     @property
     def raise_excess_m(self) -> float:
         """How much more than `RAISE_TOLERANCE_M` the hand must be raised off this plan for the
         closure to clear the table (0 when it need not)."""
-        return -float(self.score[3])
+        return -float(self.score.neg_raise_excess_m)
 
 
 def _in_hand(gc: GraspClass, obj: SimObject, geo: HandGeometry) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -171,8 +184,12 @@ def _base_width(obj: SimObject, rot_obj: np.ndarray) -> float:
     return float(min(ext[0], ext[1]))
 
 
+_PROBE = np.concatenate([np.eye(3), -np.eye(3)])
+
+
 def _sdf_normal(obj: SimObject, p: np.ndarray, h: float = 1e-4) -> np.ndarray:
-    g = np.array([(object_sdf(obj, (p + h * e)[None])[0] - object_sdf(obj, (p - h * e)[None])[0]) for e in np.eye(3)])
+    d = object_sdf(obj, p + h * _PROBE)  # central differences, all six probes in one call
+    g = d[:3] - d[3:]
     return g / max(np.linalg.norm(g), 1e-12)
 
 
@@ -288,8 +305,8 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
                 cache[key_c] = cont if abs(shift) < 5e-4 else _contacts(gc, obj, samples, centre - up_in_hand * shift,
                                                                        rot_oh, j_close)
             c2 = cache[key_c]
-            key = (bool(clear), bool(level[r]), c2.holds, -float(excess[r, l_]), -round(float(heights[r]), 3),
-                   bool(lows[l_] > 0), round(c2.alignment, 2), round(float(x_z[r, l_]), 4))
+            key = PlanScore(bool(clear), bool(level[r]), c2.holds, -float(excess[r, l_]), -round(float(heights[r]), 3),
+                            bool(lows[l_] > 0), round(c2.alignment, 2), round(float(x_z[r, l_]), 4))
             if best is None or key > best[0]:
                 rot_hand = rots[r] @ rot_oh.T
                 x = np.array([0.0, 0.0, heights[r] * (1.0 - lows[l_])]) - rot_hand @ centre

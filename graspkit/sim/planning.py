@@ -137,7 +137,7 @@ def describe(grasp: GraspPlan, raise_m: float) -> str:
     up = ap.matrix(grasp.object_orientation_xyzw).T @ np.array([0.0, 0.0, 1.0])
     k = int(np.argmax(np.abs(up)))
     side = "top" if grasp.wrist.approach_dir[2] < -0.99 else "side"
-    clear, level, reach = grasp.score[:3]
+    clear, level, reach = grasp.score.clear, grasp.score.level, grasp.score.holds
     flags = [n for n, ok in (("pre-shape touches", not clear), ("closure axis not level", not level),
                               ("fingertips miss", not reach), ("blocked way in", not grasp.wrist.clear_path)) if ok]
     return (f"{'+-'[int(up[k] < 0)]}{AXES[k]} up, from {side}, pre-shape alpha {grasp.pre_alpha:.1f}, "

@@ -12,7 +12,7 @@ import numpy as np
 
 #: Outcomes: success, or one failure reason.
 FAILURE_REASONS: tuple[str, ...] = (
-    "no_contact", "slip", "drop", "physics_instability", "timeout", "ik_failed", "invalid_object",
+    "no_contact", "slip", "drop", "physics_instability", "timeout", "ik_failed", "invalid_object", "internal_error",
 )
 OUTCOMES: tuple[str, ...] = ("success", *FAILURE_REASONS)
 #: Phases of a trial, in order; `Trace.phase` holds their indices.
@@ -30,7 +30,8 @@ class TrialParams:
     actuator presses with its force limit (the real servos are position-controlled and not
     back-drivable). lift_m / lift_duration_s: wrist lift. hold_s: the hold checked after it.
     min_lift_m: the object must rise at least this much. slip_limit_m: relative motion of the
-    object in the hand above this is a slip (the lab used 4 cm sideways). position_noise_m /
+    object in the hand above this is a slip (the lab used 4 cm sideways; we count 3 cm in any
+    direction, the stricter test). position_noise_m /
     yaw_noise_rad: standard deviations of the object's placement error (the camera's
     localization), drawn from the trial seed. wrist_max_force_n: force (and torque, N m) cap
     of the wrist constraint, above the Sawyer's 4 kg payload.
@@ -71,6 +72,12 @@ class TrialParams:
     back_drivable: bool = True
     holding_force_scale: float = 5.0
     ratchet_tolerance_rad: float = 0.005
+
+    def __post_init__(self) -> None:
+        for name in ("sensor_period_steps", "trace_period_steps"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                raise ValueError(f"TrialParams.{name} must be a whole number of steps >= 1, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -137,7 +144,9 @@ class TrialOutcome:
 
     lift_cm: the object's rise at the end of the hold; slip_cm: its largest motion relative to
     the wrist during lift and hold; alpha_stop: closure completion when the closure stopped;
-    stopped_by_fsr: the thumb and an opposing fingertip reached the FSR threshold; held_by: hand
+    stopped_by_fsr: the thumb's FSR stopped its closure (it feels any contact, the table's too)
+    and an opposing finger's stopped it or one of its links presses on the object at the
+    threshold; held_by: hand
     links touching the object at the end of the hold; approach: how the object was presented
     and approached; grasp_angles_rad: the hand's actuated joint angles once the closure has
     squeezed (the executed grasp, e.g. for a preview) and object_in_hand the object's pose then

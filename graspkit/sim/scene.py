@@ -8,9 +8,12 @@ the table top, z up.
 Physical parameters (all SI unless the name says otherwise):
 
 - time step 1/240 s, as the paper's lab ran the AR10 (hhelium/MagicHand_Env), and a fixed 100
-  solver iterations (the lab used 150). Success over the 120 labelled KB objects that fit the
-  hand (human most-frequent class, seed 0) with 30 / 50 / 100 / 150 iterations: 0.125 / 0.25 /
-  0.29 / 0.30, so 100 is converged within one trial in a hundred and a third faster than 150;
+  solver iterations (the lab used 150). In a development sweep (not re-run by a notebook), success
+  over the 120 labelled KB objects that fit the hand (human most-frequent class, seed 0) with
+  30 / 50 / 100 / 150 iterations was 0.125 / 0.25 / 0.29 / 0.30, so 100 is converged within one
+  trial in a hundred and a third faster than 150. A 1/120 s step (100 iterations) ran notebook
+  07's class census 1.4x faster but held 17.1 % of its trials against 21.0 % (development run),
+  the lost ones mostly dropped during the lift;
   gravity 9.81 m/s^2 (the lab used 10);
 - table: a static 0.8 x 0.8 x 0.04 m slab, lateral friction 1.0 (Bullet multiplies
   coefficients, so the object-table pair gets the object's coefficient);
@@ -48,13 +51,18 @@ class Scene:
         self.physics = physics
         self.client = p.connect(p.DIRECT)
         cid = self.client
-        p.resetSimulation(physicsClientId=cid)
-        p.setPhysicsEngineParameter(fixedTimeStep=physics.time_step_s, numSolverIterations=physics.solver_iterations,
-                                    deterministicOverlappingPairs=1, numSubSteps=0, physicsClientId=cid)
-        if physics.solver_residual_threshold is not None:
-            p.setPhysicsEngineParameter(solverResidualThreshold=physics.solver_residual_threshold, physicsClientId=cid)
-        p.setGravity(0, 0, -physics.gravity_m_s2, physicsClientId=cid)
-        self.table_id = self._make_table()
+        try:  # the caller's `with` is not entered yet: close the client here if set-up fails
+            p.resetSimulation(physicsClientId=cid)
+            p.setPhysicsEngineParameter(fixedTimeStep=physics.time_step_s, numSolverIterations=physics.solver_iterations,
+                                        deterministicOverlappingPairs=1, numSubSteps=0, physicsClientId=cid)
+            if physics.solver_residual_threshold is not None:
+                p.setPhysicsEngineParameter(solverResidualThreshold=physics.solver_residual_threshold,
+                                            physicsClientId=cid)
+            p.setGravity(0, 0, -physics.gravity_m_s2, physicsClientId=cid)
+            self.table_id = self._make_table()
+        except BaseException:
+            self.close()
+            raise
         self.object_id: int | None = None
         self.sim_time_s = 0.0
 

@@ -121,20 +121,18 @@ def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int
     return best[["grasp_class", "p_success", "fold"]], p_success
 
 
-def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str | None, np.ndarray]:
+def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str, np.ndarray]:
     """Check every class on one object (``features`` as the robot believes them; ``prior``:
     P^(class | object) over `CLASSES`) and return the plannable class with the highest
-    predicted success (ties: the higher prior; None when the hand can plan no class) and the
-    predictions over `CLASSES` (as `held_out_choices` ranks them)."""
+    predicted success (ties: the higher prior; any class when the hand can plan none) and the
+    predictions over `CLASSES`: the rule `held_out_choices` measures."""
     from .feasibility import check_grasp
 
     checks = [check_grasp(features, c) for c in CLASSES]
     design = pd.DataFrame([design_row(features, c, chk.as_row(), prior[i]) for i, (c, chk) in
                            enumerate(zip(CLASSES, checks))], columns=list(FEATURE_COLUMNS))
     p_success = model.predict_proba(design)[:, 1]
-    plannable = [i for i, chk in enumerate(checks) if chk.planned]
-    if not plannable:
-        return None, p_success
+    plannable = [i for i, chk in enumerate(checks) if chk.planned] or list(range(len(CLASSES)))
     best = max(plannable, key=lambda i: (p_success[i], prior[i]))
     return CLASSES[best], p_success
 

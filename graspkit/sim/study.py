@@ -149,27 +149,35 @@ def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_j
 
 def description_plans(descriptions: pd.DataFrame, kb: pd.DataFrame, strategy: HeldOutStrategy,
                       object_ids: Sequence[str]) -> pd.DataFrame:
-    """The description pipeline for each description of the given objects: parse, acquire the
-    most similar KB object (Joint Probability Distance), predict the class from its features
-    (with the fold model that did not see the described object), plan with the parsed sizes.
+    """The description pipeline of `graspkit plan` for each description of the given objects:
+    parse, acquire the most similar KB object from the features the description states (the
+    hybrid matcher of `graspkit match`, label and features), predict the class from the
+    acquired object's features (with the fold model that did not see the described object),
+    and size the hand on the stated dimensions, the acquired object's for the rest
+    (`graspkit.plan.hand_dimensions`).
 
-    Columns: object_id, text, matched_id, grasp_class, plan_a_cm, plan_b_cm, plan_c_cm.
+    Columns: object_id, text, matched_id (None: nothing to match), grasp_class, plan_a_cm,
+    plan_b_cm, plan_c_cm.
     """
-    from ..acquire import Matcher
-    from ..parse import parse
+    from ..acquire_command import MatchService
+    from ..exceptions import GraspkitError
+    from ..features import ObjectFeatures
+    from ..plan import hand_dimensions
 
     keep = descriptions[descriptions["object_id"].isin(set(object_ids))]
-    matcher = Matcher("jpd").fit(kb)
+    service = MatchService("hybrid", 1, kb=kb)
+    rows_by_id = kb.set_index("id")
     rows = []
     for oid, text in zip(keep["object_id"], keep["text"]):
-        parsed = parse(text)
         try:
-            match = matcher.kneighbors(parsed.features, k=1).ids[0]
-        except Exception:  # no usable feature: the robot falls back on nothing
-            match = None
-        feats = dict(kb.set_index("id").loc[match]) if match is not None else parsed.features.to_dict()
-        dims = [getattr(parsed.features, d) for d in ("a_cm", "b_cm", "c_cm")]
-        dims = [d if d is not None else float(feats[n]) for d, n in zip(dims, ("a_cm", "b_cm", "c_cm"))]
+            found = service.match(text)
+        except GraspkitError:  # nothing to match on: the robot has no plan
+            rows.append({"object_id": oid, "text": text, "matched_id": None, "grasp_class": None,
+                         "plan_a_cm": np.nan, "plan_b_cm": np.nan, "plan_c_cm": np.nan})
+            continue
+        match = found["matches"][0]["id"]
+        feats = dict(rows_by_id.loc[match])
+        dims, _ = hand_dimensions(found["_parsed"].stated, ObjectFeatures.from_mapping(feats))
         rows.append({"object_id": oid, "text": text, "matched_id": match,
                      "grasp_class": strategy.predict(oid, feats), "plan_a_cm": dims[0], "plan_b_cm": dims[1],
                      "plan_c_cm": dims[2]})
@@ -182,7 +190,7 @@ def description_specs(plans: pd.DataFrame, kb: pd.DataFrame, *, seed: int = 0, *
     rows = kb.set_index("id")
     out = []
     for i, r in enumerate(plans.itertuples()):
-        if r.grasp_class is None:
+        if pd.isna(r.grasp_class):  # nothing to match on: no plan
             continue
         out.append(TrialSpec.from_features(r.object_id, rows.loc[r.object_id], r.grasp_class,
                                            seed=seed + i, plan_dims_cm=(r.plan_a_cm, r.plan_b_cm, r.plan_c_cm), **kw))
@@ -195,7 +203,7 @@ def truth_specs(plans: pd.DataFrame, kb: pd.DataFrame, strategy: HeldOutStrategy
     rows = kb.set_index("id")
     out = []
     for i, r in enumerate(plans.itertuples()):
-        if r.grasp_class is None:
+        if pd.isna(r.grasp_class):  # nothing to match on: no plan
             continue
         out.append(TrialSpec.from_features(r.object_id, rows.loc[r.object_id], strategy.predict(r.object_id),
                                            seed=seed + i, **kw))

@@ -227,6 +227,15 @@ def run_trial(spec: TrialSpec, physics: PhysicsParams | None = None, observer=No
                             wall_time_s=time.perf_counter() - t0, trace=run.trace() if run is not None else None,
                             **info)
 
+    info: dict = {}
+    try:
+        return _attempt(spec, physics, observer, info, fail, t0)
+    except Exception as exc:  # a bug must not end a sweep: recorded with its type, never a success
+        info.pop("run", None)  # its trace may be what failed
+        return fail("internal_error", f"{type(exc).__name__}: {exc}", info)
+
+
+def _attempt(spec: TrialSpec, physics: PhysicsParams | None, observer, info: dict, fail, t0: float) -> TrialOutcome:
     try:
         make_object(spec.features())
     except InvalidObjectError as exc:
@@ -237,7 +246,6 @@ def run_trial(spec: TrialSpec, physics: PhysicsParams | None = None, observer=No
         closure = hand.plan(spec.grasp_class, plan_dims(spec))
     except (PlanningError, ValueError) as exc:  # HandError is a ValueError too
         return fail("ik_failed", str(exc))
-    info: dict = {}
     with Scene(physics or PhysicsParams()) as scene:
         try:
             out = _execute(scene, spec, hand, closure, info, observer)
