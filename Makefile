@@ -25,6 +25,7 @@ test: $(STAMP)
 ## reproduce: run every notebook in full; figures/ and figures/<notebook>.json are rewritten
 reproduce: $(STAMP)
 	$(PY) -m graspkit.runner --full
+	$(PY) -m graspkit.report --write
 
 ## lab: open the notebooks in JupyterLab with the graspkit kernel
 lab: $(STAMP)

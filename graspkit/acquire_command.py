@@ -27,6 +27,7 @@ from typing import Any
 from .acquire import METRICS, HybridMatcher, Matcher
 from .exceptions import GraspkitError, NoUsableFeatureError
 from .features import ObjectFeatures
+from .textio import stdin_lines
 
 DEFAULT_K = 5
 
@@ -40,6 +41,8 @@ class Parsed:
     stated: ObjectFeatures
     features: ObjectFeatures
     features_json: Any
+    #: what the parser dropped or ignored and why ("dropped implausible length ...")
+    warnings: tuple[str, ...] = ()
 
 
 def parse_description(text: str) -> Parsed:
@@ -50,7 +53,7 @@ def parse_description(text: str) -> Parsed:
     view = result.to_json()
     if isinstance(view, str):
         view = json.loads(view)
-    return Parsed(result.label, result.stated, result.features, view)
+    return Parsed(result.label, result.stated, result.features, view, tuple(result.warnings))
 
 
 class MatchService:
@@ -97,6 +100,7 @@ def readable(obj: dict[str, Any]) -> str:
     stated = ", ".join(f"{f}={_fmt(getattr(query, f))}" for f in query.present()) or "none"
     lines = [f"query: {obj['query']}",
              f"noun phrase: {parsed.label or '-'};  features used: {stated}"]
+    lines.extend(f"parser warning: {w}" for w in parsed.warnings)
     if res.label_only:
         lines.append("LABEL-ONLY MATCH: the description states no feature; ranked by name similarity alone")
     else:
@@ -135,6 +139,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="distance (default jpd, the paper's); hybrid = jpd plus the noun phrase vs KB names")
     parser.add_argument("--imputed", action="store_true",
                         help="query with the parser's imputed features too, not only the stated ones")
+    parser.add_argument("--kb", metavar="FILE.csv", help="match against this knowledge base (e.g. one grown with "
+                                                          "`graspkit kb add`) instead of data/objects.csv")
+
+
+def _warn(obj: dict[str, Any], where: str) -> None:
+    """What the parser dropped (an implausible size, say) goes to stderr: the match used none of it."""
+    for w in obj["_parsed"].warnings:
+        print(f"graspkit match: {where}parser warning: {w}", file=sys.stderr)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -142,16 +154,25 @@ def run(args: argparse.Namespace) -> int:
         raise GraspkitError("--jsonl reads descriptions from stdin; do not also pass TEXT")
     if not args.jsonl and args.text is None:
         raise GraspkitError("give a description, e.g. graspkit match \"a plastic cup, 9 cm tall\", or use --jsonl")
-    service = MatchService(args.metric, args.k, args.imputed)
+    kb = None
+    if args.kb:
+        from .kb import load_kb
+
+        kb = load_kb(args.kb)
+    service = MatchService(args.metric, args.k, args.imputed, kb=kb)
     if not args.jsonl:
         obj = service.match(args.text)
+        if args.json:  # the readable view lists them itself
+            _warn(obj, "")
         print(json.dumps(public(obj)) if args.json else readable(obj))
         return 0
     status = 0
-    for lineno, line in enumerate(sys.stdin, 1):
+    for lineno, line in enumerate(stdin_lines("match"), 1):
         text = line.rstrip("\n")
         try:
-            out = public(service.match(text))
+            obj = service.match(text)
+            _warn(obj, f"line {lineno}: ")
+            out = public(obj)
         except GraspkitError as exc:
             print(f"graspkit match: line {lineno}: {exc}", file=sys.stderr)
             out, status = {"query": text, "error": str(exc)}, 2

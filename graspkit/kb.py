@@ -48,6 +48,12 @@ def read_csv_text(path: Path) -> pd.DataFrame:
         return pd.read_csv(path, dtype=str, keep_default_na=False)
     except FileNotFoundError:
         raise DataValidationError(path, None, None, "file not found") from None
+    except IsADirectoryError:
+        raise DataValidationError(path, None, None, "is a directory, not a CSV file") from None
+    except OSError as exc:
+        raise DataValidationError(path, None, None, f"cannot be read ({exc.strerror or exc})") from None
+    except pd.errors.EmptyDataError:  # also a file of blank lines: pandas skips them
+        raise DataValidationError(path, None, None, "empty file (no header)") from None
     except (pd.errors.ParserError, UnicodeDecodeError) as exc:
         raise DataValidationError(path, None, None, f"not a readable CSV: {exc}") from None
 

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from .exceptions import DataValidationError, FeatureError, GraspkitError
 from .features import FEATURES, NUMERIC
+from .scrape_command import delay_seconds
 
 # pandas and the HTML stack are imported where used, so that `graspkit --help` stays fast
 
@@ -37,7 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add.add_argument("--no-recall", action="store_true",
                      help="do not fill features from the most similar knowledge-base object")
     add.add_argument("--dry-run", action="store_true", help="print the rows as CSV instead of writing them")
-    add.add_argument("--delay", type=float, default=2.0, metavar="SECONDS", help="between requests to one site")
+    add.add_argument("--delay", type=delay_seconds, default=2.0, metavar="SECONDS", help="between requests to one site")
 
 
 def parse_annotations(items: list[str]) -> dict[str, object]:
@@ -64,11 +65,46 @@ def parse_annotations(items: list[str]) -> dict[str, object]:
 MIN_REFERENCE_ROWS = 20
 
 
+def check_target(path: Path) -> None:
+    """Refuse a --kb in a directory that is not there, before any page is fetched (that work
+    would be lost)."""
+    parent = path.parent
+    if not parent.exists():
+        raise DataValidationError(path, None, None, f"directory {parent} does not exist")
+    if not parent.is_dir():
+        raise DataValidationError(path, None, None, f"{parent} is not a directory")
+
+
+def _header(path: Path) -> list[str]:
+    with path.open(newline="", encoding="utf-8-sig") as fh:
+        return next((row for row in csv.reader(fh) if row), [])  # pandas skips blank lines too
+
+
+def check_header(path: Path) -> None:
+    """Refuse a file with columns beyond KB_COLUMNS (their cells would be left empty) or
+    duplicated ones (a row could not be written into them unambiguously)."""
+    from .kb import KB_COLUMNS
+
+    header = _header(path)
+    if sorted(header) != sorted(KB_COLUMNS):
+        extra = sorted(set(header) - set(KB_COLUMNS))
+        problem = f"extra column(s) {', '.join(extra)}" if extra else "duplicated column(s)"
+        raise DataValidationError(path, None, None, f"{problem}; kb add writes only {', '.join(KB_COLUMNS)}, "
+                                  "so it cannot append safely")
+
+
+def _exists(path: Path) -> bool:
+    """Whether the target has content; an empty file is treated as a new one."""
+    return path.exists() and not (path.is_file() and path.stat().st_size == 0)
+
+
 def _read_kb(path: Path):
     """(the target KB, whether the file exists, the KB that imputation and recall draw on)."""
     from .kb import load_kb
 
-    kb = load_kb(path) if path.exists() else None
+    kb = load_kb(path) if _exists(path) else None
+    if kb is not None:
+        check_header(path)
     if kb is not None and len(kb) >= MIN_REFERENCE_ROWS:
         return kb, True, kb
     shipped = load_kb()
@@ -78,6 +114,9 @@ def _read_kb(path: Path):
 def _append(path: Path, rows: list[dict], exists: bool) -> None:
     from .kb import KB_COLUMNS
 
+    # the file's own column order: writing KB_COLUMNS order under a reordered header would
+    # put values in the wrong cells (check_header made sure they are the same columns)
+    fields = _header(path) if exists else list(KB_COLUMNS)
     needs_newline = False
     if exists and path.stat().st_size > 0:
         with path.open("rb") as fh:
@@ -86,7 +125,7 @@ def _append(path: Path, rows: list[dict], exists: bool) -> None:
     with path.open("a", newline="", encoding="utf-8") as fh:
         if exists and needs_newline:
             fh.write("\n")
-        writer = csv.DictWriter(fh, fieldnames=list(KB_COLUMNS), lineterminator="\n")
+        writer = csv.DictWriter(fh, fieldnames=fields, lineterminator="\n")
         if not exists:
             writer.writeheader()
         writer.writerows(rows)
@@ -98,6 +137,8 @@ def run(args: argparse.Namespace) -> int:
     from .scrape.rows import RowBuilder, rows_frame, validate_rows
 
     annotations = parse_annotations(args.annotations)
+    if not args.dry_run:
+        check_target(args.kb)
     kb, exists, reference = _read_kb(args.kb)
     builder = RowBuilder(kb, recall=not args.no_recall, reference=reference)
     fetcher = PoliteFetcher(delay_s=args.delay)
@@ -123,7 +164,10 @@ def run(args: argparse.Namespace) -> int:
     if args.dry_run:
         frame.to_csv(sys.stdout, index=False, lineterminator="\n")
     elif rows:
-        _append(args.kb, rows, exists)
+        try:
+            _append(args.kb, rows, exists)
+        except OSError as exc:
+            raise DataValidationError(args.kb, None, None, f"cannot be written ({exc.strerror or exc})") from None
     verb = "would add" if args.dry_run else "added"
     for row in rows:
         note = f" (annotated: {row['annotated'].replace(';', ', ')})" if row["annotated"] else ""

@@ -19,6 +19,8 @@ from .paths import data_file
 from .taxonomy import CLASSES
 
 LABEL_COLUMNS: tuple[str, ...] = ("object_id", *CLASSES, "n", "source")
+#: counts above this are not exact in float64 (and overflow int64 when cast)
+MAX_COUNT = 2**53
 
 
 def validate_labels(frame: pd.DataFrame, path: Path | str = "<labels>",
@@ -28,6 +30,10 @@ def validate_labels(frame: pd.DataFrame, path: Path | str = "<labels>",
     out = frame.copy()
     for col in (*CLASSES, "n"):
         values = parse_positive(frame, col, path, allow_zero=True)
+        too_big = values > MAX_COUNT
+        if too_big.any():
+            i = int(np.argmax(too_big))
+            raise DataValidationError(path, i + 1, col, f"count {frame[col].iloc[i]!r} is too large")
         whole = values == np.round(values)
         if not whole.all():
             i = int(np.argmin(whole))

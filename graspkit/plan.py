@@ -90,6 +90,7 @@ class Planner:
         acquired = ObjectFeatures.from_mapping(self.kb.loc[best["id"]])
         probabilities = self.model.predict_proba([acquired])[0]
         dims, notes = hand_dimensions(parsed.stated, acquired)
+        notes = tuple(f"parser: {w}" for w in parsed.warnings) + notes  # what the description said but was not used
         order = by_probability(probabilities)
         chosen, chosen_by, traj, error = order[0], "argmax", None, None
         if trajectory:
@@ -119,8 +120,12 @@ def hand_dimensions(stated: ObjectFeatures, acquired: ObjectFeatures) -> tuple[t
     # the stated values keep their size order; each missing slot takes the acquired object's value
     filled = stated_values + [getattr(acquired, d) for d, v in zip(DIMENSIONS, said) if v is None]
     a, b, c = sort_dimensions(filled)
-    used = [d for d, v in zip(DIMENSIONS, said) if v is not None]
-    return (a, b, c), (f"hand sized on the stated {', '.join(used)} and the acquired object's other dimensions",)
+    size = f"hand sized on {a:g} x {b:g} x {c:g} cm"
+    if len(stated_values) == 3:
+        return (a, b, c), (f"{size}, as stated",)
+    # the values, not the slots: a stated 0.1 cm may end up the thinnest side among acquired ones
+    told = " and ".join(f"{v:g}" for v in stated_values)
+    return (a, b, c), (f"{size}: {told} cm as stated, the rest from the acquired object",)
 
 
 def _public_match(record: dict[str, Any]) -> dict[str, Any]:
@@ -147,6 +152,9 @@ def readable(result: PlanResult) -> str:
         sim = result.simulation
         lines.append(f"simulation: {sim['outcome']} (lift {sim['lift_cm']:.1f} cm, slip {sim['slip_cm']:.1f} cm"
                      + (f"; {sim['detail']}" if sim["detail"] else "") + ")")
+        if sim.get("outside_evaluated_range"):
+            lines.append(f"warning: the object is outside what notebook 07 evaluates ({sim['outside_evaluated_range']}); "
+                         "its success rates do not cover it")
     lines.extend(f"note: {n}" for n in result.notes)
     return "\n".join(lines)
 
@@ -158,11 +166,35 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     out.add_argument("--jsonl", action="store_true", help="one description per line on stdin, one JSON object per line out")
     parser.add_argument("--simulate", action="store_true", help="execute the grasp in pybullet and report the outcome")
     parser.add_argument("--preview", metavar="FILE.html", help="write a meshcat preview of the final grasp")
-    parser.add_argument("--seed", type=int, default=0, help="simulation seed (default 0)")
+    parser.add_argument("--seed", type=_seed, default=None, help="with --simulate, the trial's seed (default 0)")
+    parser.add_argument("--kb", metavar="FILE.csv", help="recall objects from this knowledge base (e.g. one grown with "
+                                                          "`graspkit kb add`) instead of data/objects.csv")
     parser.add_argument("--census", metavar="FILE.csv",
                         help="with --simulate, execute the class a success model fitted on this class census predicts "
                              "most likely to hold (notebook 07 writes figures/07_robot_trials_census.csv) instead of "
                              "the most probable class the planner's check passes")
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} is negative: seeds are whole numbers >= 0")
+    return value
+
+
+def _writable_file(path: str, what: str) -> None:
+    """Refuse, before any planning, an output path that cannot be written."""
+    from pathlib import Path
+
+    target = Path(path)
+    if target.is_dir():
+        raise GraspkitError(f"{what} {path}: is a directory, not a file")
+    parent = target.parent
+    if parent.exists() and not parent.is_dir():
+        raise GraspkitError(f"{what} {path}: {parent} is not a directory")
 
 
 def _believed_object(result: PlanResult) -> dict[str, Any]:
@@ -235,23 +267,28 @@ def selected(result: PlanResult, census_csv: str) -> PlanResult:
 def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
     """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in
     (`_believed_object`). Deterministic for a seed; failures are outcomes."""
-    from .sim import TrialSpec, run_trial
+    from .sim import TrialSpec, eligibility, run_trial
 
-    spec = TrialSpec.from_features(str(result.match.get("id")), _believed_object(result), result.grasp_class,
+    believed = _believed_object(result)
+    spec = TrialSpec.from_features(str(result.match.get("id")), believed, result.grasp_class,
                                    seed=seed, keep_trace=False)
     out = run_trial(spec)
+    # the trial samples the same closure at its own steps and curls the fingers a precision
+    # grasp does not use out of the table's way (graspkit.sim.ar10): grasp_angles_rad is what ran
     return {"outcome": out.outcome, "success": out.success, "detail": out.detail, "seed": seed,
             "lift_cm": round(out.lift_cm, 3), "slip_cm": round(out.slip_cm, 3),
             "stopped_by_fsr": out.stopped_by_fsr, "held_by": list(out.held_by),
             "sim_time_s": round(out.sim_time_s, 3), "wall_time_s": round(out.wall_time_s, 3),
-            "grasp_angles_rad": [round(float(a), 5) for a in out.grasp_angles_rad]}
+            "grasp_angles_rad": [round(float(a), 5) for a in out.grasp_angles_rad],
+            # notebook 07's success rates do not cover such objects (graspkit.sim.batch.eligibility)
+            "outside_evaluated_range": eligibility(believed) or None}
 
 
 def _one(planner: Planner, text: str, args: argparse.Namespace) -> PlanResult:
     result = planner.plan(text)
     if args.simulate:
         result = selected(result, args.census) if args.census else checked(result)
-        result = PlanResult(**{**result.__dict__, "simulation": simulate(result, args.seed)})
+        result = PlanResult(**{**result.__dict__, "simulation": simulate(result, args.seed or 0)})
     return result
 
 
@@ -260,9 +297,23 @@ def run(args: argparse.Namespace) -> int:
         raise GraspkitError("give one description as TEXT, or --jsonl with descriptions on stdin")
     if args.census and not args.simulate:
         raise GraspkitError("--census chooses the class to execute: it needs --simulate")
-    planner = Planner()
+    if args.seed is not None and not args.simulate:
+        raise GraspkitError("--seed is the trial's seed: it needs --simulate")
+    if args.preview and args.jsonl:
+        raise GraspkitError("--preview writes one file: give one description as TEXT, not --jsonl")
+    if args.preview:
+        _writable_file(args.preview, "--preview")
+    if args.census:
+        _success_model(args.census)  # a bad census file is reported before any planning
+    if args.kb:
+        from .kb import load_kb
+
+        planner = Planner(kb=load_kb(args.kb))
+    else:
+        planner = Planner()
     if not args.jsonl:
         result = _one(planner, args.text, args)
+        print(json.dumps(result.to_json()) if args.json else readable(result), flush=True)  # before the preview can fail
         if args.preview:
             from . import viz
 
@@ -270,12 +321,14 @@ def run(args: argparse.Namespace) -> int:
             angles = (result.simulation or {}).get("grasp_angles_rad") or None
             try:
                 viz.export_html(args.preview, angles, grasp_class=result.grasp_class, dims_cm=result.hand_dims_cm)
+            except OSError as exc:
+                raise GraspkitError(f"--preview {args.preview}: {exc.strerror or exc}") from None
             finally:
                 viz.shutdown()
-        print(json.dumps(result.to_json()) if args.json else readable(result))
         return 0
     status = 0
-    for lineno, line in enumerate(sys.stdin, 1):
+    from .textio import stdin_lines  # undecodable bytes must not lose the batch
+    for lineno, line in enumerate(stdin_lines("plan"), 1):
         text = line.rstrip("\n")
         try:
             out = _one(planner, text, args).to_json()

@@ -52,20 +52,27 @@ ROWS: tuple[Row, ...] = (
         "recall top-1, JPD, KB values with 10 % relative noise on the numbers", "92 %", "–", True),
     Row("03_knowledge_acquisition", "recall_top1_hybrid", "recall top-1, JPD + noun phrase (beyond the paper)", "–", "–", True),
     Row("04_feature_ranking", "spearman_vs_paper_bootstrap_median", "RFE ranking: Spearman vs the paper's ranking"),
+    Row("04_feature_ranking", "spearman_vs_paper_permutation",
+        "the same, permutation importance (less biased towards continuous features)"),
     Row("05_grasp_strategy", "cv_f_l", "grasp network F_l, held-out objects with ≥ 9 records", "100 %*", "≥ 95 %", True),
     Row("05_grasp_strategy", "cv_f_m", "grasp network F_m, same protocol", "~80 %*", "≥ 65 %", True),
     Row("05_grasp_strategy", "baselines/random forest/cv_f_m", "Random Forest F_m, same protocol", "–", "< network", True),
     Row("05_grasp_strategy", "ceiling/split_half_f_m/value", "label-noise ceiling of F_m (split-half)", "–", "–", True),
     Row("05_grasp_strategy", "paper10_f_l", "grasp network F_l, the paper's 10 objects held out", "100 %", "100 %", True),
     Row("05_grasp_strategy", "paper10_f_m", "grasp network F_m, the paper's 10 objects held out", "~80 %", "–", True),
+    Row("05_grasp_strategy", "paper10_strict_f_l",
+        "the same F_l, Yale objects of the same kind (all bottles, balls...) held out too", "–", "–", True),
+    Row("05_grasp_strategy", "paper10_strict_f_m", "the same F_m, strict", "–", "–", True),
     Row("06_hand_kinematics", "vf_fit_r2_min", "d_vf = w1 d_o + w0: lowest R² over the nine classes", "–", "≥ 0.95"),
     Row("06_hand_kinematics", "ik_residual_reachable_mm/max",
         "IK fingertip residual on FK-generated (reachable) targets, mm: a self-consistency check", "–", "≤ 2"),
     Row("07_robot_trials", "success_paper10", "simulated grasp success, the paper's 10 objects (argmax class)", "89 % (real robot)", "≥ 90 %", True),
     Row("07_robot_trials", "success_paper10_deployable",
-        "the same, most probable class the hand can size (what `graspkit plan` runs)", "–", "≥ 90 %", True),
+        "the same, most probable class the hand can size (`graspkit plan`'s rule, on the out-of-fold network)", "–",
+        "≥ 90 %", True),
     Row("07_robot_trials", "success_paper10_planned",
-        "the same, most probable class the planner predicts to hold (`graspkit plan --simulate`)", "–", "≥ 90 %", True),
+        "the same, most probable class the planner predicts to hold (`graspkit plan --simulate`'s rule, same network)",
+        "–", "≥ 90 %", True),
     Row("07_robot_trials", "success_paper10_selected",
         "the same, class a success model learned from simulated trials picks (held out)", "–", "≥ 90 %", True),
     Row("07_robot_trials", "success_kb", "simulated grasp success, eligible KB objects", "–", "≥ 85 %", True),
@@ -108,7 +115,10 @@ def table(figures: Path = FIGURES_DIR) -> str:
     lines = ["| measure | paper | ours | target | notebook |", "|---|---|---|---|---|"]
     for row in ROWS:
         path = figures / f"{row.notebook}.json"
-        ours = fmt(lookup(json.loads(path.read_text()), row.key), row.percent) if path.exists() else "not run"
+        data = json.loads(path.read_text()) if path.exists() else None
+        if data is not None and data.get("quick"):  # the README reports full runs only
+            raise ValueError(f"{path} is from a QUICK run: run `python -m graspkit.runner --full {row.notebook}`")
+        ours = fmt(lookup(data, row.key), row.percent) if data is not None else "not run"
         lines.append(f"| {row.what} | {row.paper} | {ours} | {row.target} | `{row.notebook}` |")
     return "\n".join(lines)
 

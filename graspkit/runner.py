@@ -1,7 +1,9 @@
 """Execute the ordered notebooks with papermill (used by the tests and by ``make reproduce``).
 
     python -m graspkit.runner --full            # every notebook, QUICK=False, into figures/
-    python -m graspkit.runner 01_knowledge_base  # one notebook, QUICK=True
+    python -m graspkit.runner 01_knowledge_base  # one notebook, QUICK=True, into build/figures/
+
+QUICK runs never write figures/: its numbers are the README's (`graspkit.report`).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from .paths import FIGURES_DIR, REPO_ROOT
 
 NOTEBOOK_DIR = REPO_ROOT / "notebooks"
 BUILD_DIR = REPO_ROOT / "build" / "notebooks"
+QUICK_FIGURES_DIR = REPO_ROOT / "build" / "figures"
 KERNEL_NAME = "graspkit"
 CELL_TIMEOUT_S = 900
 
@@ -51,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     for path in chosen:
         print(f"running {path.name} (QUICK={not args.full})", flush=True)
-        run_notebook(path, quick=not args.full)
+        run_notebook(path, quick=not args.full, figures_dir=FIGURES_DIR if args.full else QUICK_FIGURES_DIR)
     return 0
 
 

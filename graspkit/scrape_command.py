@@ -20,12 +20,34 @@ from .exceptions import GraspkitError
 from .scrape.fetch import USER_AGENT  # light: the HTML stack (bs4, lxml, extruct) is imported in run()
 
 
+def _seconds(text: str, *, zero_ok: bool) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    # written so that NaN fails too: a NaN delay would silently disable the rate limit
+    if not (0 <= value if zero_ok else 0 < value) or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a finite number {'>=' if zero_ok else '>'} 0, got {text!r}")
+    return value
+
+
+def delay_seconds(text: str) -> float:
+    """argparse type of --delay: a finite number >= 0."""
+    return _seconds(text, zero_ok=True)
+
+
+def timeout_seconds(text: str) -> float:
+    """argparse type of --timeout: a finite number > 0."""
+    return _seconds(text, zero_ok=False)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("pages", nargs="+", metavar="FILE_OR_URL", help="saved HTML pages or http(s) URLs")
     parser.add_argument("--json", action="store_true", help="one JSON object per page, one per line")
-    parser.add_argument("--delay", type=float, default=2.0, metavar="SECONDS",
+    parser.add_argument("--delay", type=delay_seconds, default=2.0, metavar="SECONDS",
                         help="least time between two requests to one site (default 2; robots.txt may ask more)")
-    parser.add_argument("--timeout", type=float, default=10.0, metavar="SECONDS", help="per request (default 10)")
+    parser.add_argument("--timeout", type=timeout_seconds, default=10.0, metavar="SECONDS",
+                        help="per request (default 10)")
     parser.add_argument("--user-agent", default=USER_AGENT, help="User-Agent sent (default: names graspkit)")
 
 

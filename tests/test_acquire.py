@@ -313,6 +313,12 @@ def test_malformed_queries_and_kbs_name_the_problem(kb, X):
         Matcher().kneighbors(ObjectFeatures(a_cm=1.0))
 
 
+def test_an_empty_knowledge_base_is_refused(kb):
+    for matcher in (Matcher(), Matcher("euclidean"), HybridMatcher()):
+        with pytest.raises(FeatureError, match="has no objects"):
+            matcher.fit(kb.iloc[0:0])
+
+
 # --- names and the hybrid --------------------------------------------------------------------
 
 def test_name_tokens_and_singular():

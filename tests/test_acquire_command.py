@@ -106,6 +106,16 @@ def test_jsonl_one_line_out_per_line_in_in_order(stub_parser, capsys, monkeypatc
     assert code == 2 and "line 2:" in err and "line 3:" in err
 
 
+def test_jsonl_undecodable_bytes_are_replaced_and_the_batch_goes_on(capsys, monkeypatch):
+    monkeypatch.setattr(acquire_command, "parse_description", lambda text: STUB["a tennis ball"])
+    raw = b"a tennis ball\n\xff\xfe tennis ball\r\nsomething\n"  # strict: as under en_US.UTF-8
+    monkeypatch.setattr("sys.stdin", io.TextIOWrapper(io.BytesIO(raw), encoding="utf-8", errors="strict"))
+    code, out, err = run_cli(capsys, "--jsonl", "-k", "1")
+    queries = [json.loads(line)["query"] for line in out.splitlines()]
+    assert code == 0 and queries == ["a tennis ball", "\ufffd\ufffd tennis ball", "something"]
+    assert "line 2: warning: undecodable bytes replaced" in err
+
+
 def test_bad_arguments(stub_parser, capsys, monkeypatch):
     for argv in (["-k", "0", "x"], ["-k", "two", "x"], ["--json", "--jsonl"]):
         with pytest.raises(SystemExit) as exc:
@@ -150,3 +160,23 @@ def test_end_to_end_jsonl(capsys, monkeypatch):
     lines = [json.loads(line) for line in out.splitlines()]
     assert code == 0 and len(lines) == 2
     assert all(len(o["matches"]) == 5 for o in lines)
+
+
+def test_what_the_parser_dropped_is_reported(capsys):
+    require_parser()
+    code, out, err = run_cli(capsys, "--json", "a box 10 m long")
+    assert code == 0 and "parser warning: dropped implausible length '10 m'" in err
+    code, out, _ = run_cli(capsys, "a box 10 m long")
+    assert code == 0 and "parser warning: dropped implausible length" in out
+
+
+def test_match_against_a_given_knowledge_base(capsys, tmp_path):
+    import pandas as pd
+
+    kb = pd.read_csv("data/objects.csv", dtype=str, keep_default_na=False)
+    kb[kb["id"].isin(["paper-stapler", "paper-calculator"])].to_csv(tmp_path / "mine.csv", index=False)
+    code, out, _ = run_cli(capsys, "--json", "--kb", str(tmp_path / "mine.csv"), "a plastic object, 15 x 8 x 1.5 cm")
+    assert code == 0 and {m["id"] for m in json.loads(out)["matches"]} <= {"paper-stapler", "paper-calculator"}
+    code, _, err = run_cli(capsys, "--kb", str(tmp_path / "absent.csv"), "a cup")
+    assert code == 2 and "absent.csv" in err
+

@@ -64,6 +64,19 @@ def test_missing_file_is_a_clear_error(tmp_path):
         load_kb(tmp_path / "nope.csv")
 
 
+@pytest.mark.parametrize("content, message", [("", "empty file"), ("\n\n\n", "empty file"),
+                                              (None, "is a directory")])
+def test_empty_file_and_directory_are_clear_errors(tmp_path, content, message):
+    path = tmp_path / "kb.csv"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_text(content)
+    with pytest.raises(DataValidationError, match=message) as info:
+        load_kb(path)
+    assert str(path) in str(info.value)
+
+
 def test_helpers():
     assert slugify("YCB 006 French's Mustard bottle") == "ycb-006-french-s-mustard-bottle"
     assert split_list(" a; ;b ") == ("a", "b") and split_list(float("nan")) == ()

@@ -74,3 +74,61 @@ def test_a_broken_knowledge_base_is_not_appended_to(tmp_path, capsys):
     assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 2
     assert "a >= b >= c" in capsys.readouterr().err
     assert kb.read_text().count("\n") == 2
+
+
+def _shipped_head(n: int = 25):
+    return read_csv_text(Path(__file__).parent.parent / "data" / "objects.csv").head(n)
+
+
+def test_rows_are_written_in_the_files_own_column_order(tmp_path):
+    kb = tmp_path / "objects.csv"
+    order = ["name", "id", *(c for c in KB_COLUMNS if c not in ("id", "name"))]
+    _shipped_head()[order].to_csv(kb, index=False)
+    assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 0
+    last = load_kb(kb).iloc[-1]
+    assert last["id"] == "web-logi-wireless-mouse-m185-compact-grey"
+    assert last["name"] == "Logi Wireless Mouse M185, Compact, Grey"
+
+
+def test_a_file_with_extra_columns_is_not_appended_to(tmp_path, capsys):
+    kb = tmp_path / "objects.csv"
+    _shipped_head().assign(colour="red").to_csv(kb, index=False)
+    before = kb.read_text()
+    assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 2
+    assert "extra column(s) colour" in capsys.readouterr().err and kb.read_text() == before
+
+
+def test_an_empty_file_is_a_new_knowledge_base_and_blank_lines_are_an_error(tmp_path, capsys):
+    kb = tmp_path / "objects.csv"
+    kb.touch()
+    assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 0
+    assert len(load_kb(kb)) == 1
+    kb.write_text("\n\n")
+    assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 2
+    assert "empty file" in capsys.readouterr().err and kb.read_text() == "\n\n"
+
+
+def test_a_bad_target_is_refused_before_any_page_is_scraped(tmp_path, capsys, monkeypatch):
+    from graspkit.scrape import extract
+
+    monkeypatch.setattr(extract, "scrape_file", lambda page: pytest.fail("scraped before checking --kb"))
+    afile = tmp_path / "afile"
+    afile.touch()
+    (tmp_path / "dir.csv").mkdir()
+    for target, message in [(tmp_path / "nodir" / "x.csv", "does not exist"), (afile / "x.csv", "is not a directory"),
+                            (tmp_path / "dir.csv", "is a directory")]:
+        assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(target)]) == 2
+        assert f"{target}: " in (err := capsys.readouterr().err) and message in err
+
+
+@pytest.mark.parametrize("delay", ["-1", "nan"])
+def test_a_bad_delay_is_an_argument_error(tmp_path, capsys, delay):
+    with pytest.raises(SystemExit) as exc:
+        main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(tmp_path / "x.csv"), "--delay", delay])
+    assert exc.value.code == 2 and f"--delay: must be a finite number >= 0, got '{delay}'" in capsys.readouterr().err
+
+
+def test_a_malformed_url_is_reported_and_the_other_pages_still_added(tmp_path, capsys):
+    kb = tmp_path / "objects.csv"
+    assert main(["kb", "add", "http://[::1", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 1
+    assert "http://[::1: not a valid URL" in capsys.readouterr().err and len(load_kb(kb)) == 1

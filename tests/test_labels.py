@@ -51,6 +51,25 @@ def test_missing_label_column(tmp_path, kb):
     assert info.value.column == "wt.c"
 
 
+def test_huge_counts_are_refused_not_overflowed(tmp_path, kb):
+    huge = row(oid="paper-water-bottle", c=("1e20", 0, 5, 2, 0, 0, 0, 0, 2), n=str(10**20 + 9))
+    path = write(tmp_path, [row(), huge])
+    with pytest.raises(DataValidationError, match="'1e20' is too large") as info:
+        load_labels(path, kb)
+    assert (info.value.row, info.value.column) == (2, "rc.ab")
+
+
+@pytest.mark.parametrize("content", ["", "\n\n", None])
+def test_empty_labels_file_or_directory_is_a_clear_error(tmp_path, kb, content):
+    path = tmp_path / "labels.csv"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_text(content)
+    with pytest.raises(DataValidationError, match="empty file|is a directory"):
+        load_labels(path, kb)
+
+
 def test_real_labels():
     labels = load_labels()
     assert len(labels) >= 250

@@ -20,6 +20,13 @@ def q(text):
     ("It is about ten centimetres long", None),
     ("A plastic plum the size of a golf ball", "plastic plum"),
     ("", None),
+    # a description that names only a part (or a material's piece) is of that part: the paper's objects
+    ("plastic cap", "plastic cap"),
+    ("a lid", "lid"),
+    ("Wood piece, 6 cm long", "wood piece"),
+    ("A hammer with a rubber grip", "hammer"),  # a part after the object does not replace it
+    ("a piece of wood", None),  # a piece and a material alone still name nothing
+    ("Weight: 2 kg", None),
 ])
 def test_label(text, label):
     assert q(text).label == label

@@ -48,6 +48,10 @@ def test_hand_sized_on_stated_then_acquired_dimensions():
     assert hand_dimensions(ObjectFeatures(), acquired)[0] == (21.5, 7.2, 7.2)
     assert hand_dimensions(ObjectFeatures(a_cm=7.0), acquired)[0] == (7.2, 7.2, 7.0)  # re-sorted
     assert hand_dimensions(ObjectFeatures(a_cm=30, b_cm=9), acquired)[0] == (30, 9, 7.2)
+    # the note names the values used, wherever the sort puts them
+    assert hand_dimensions(ObjectFeatures(a_cm=0.1), acquired)[1] == (
+        "hand sized on 7.2 x 7.2 x 0.1 cm: 0.1 cm as stated, the rest from the acquired object",)
+    assert hand_dimensions(ObjectFeatures(a_cm=3, b_cm=2, c_cm=1), acquired)[1] == ("hand sized on 3 x 2 x 1 cm, as stated",)
 
 
 def test_deterministic(planner):
@@ -149,9 +153,54 @@ def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
     monkeypatch.setattr(plan, "Planner", lambda: None)
     monkeypatch.setattr(plan, "_one", one)
     monkeypatch.setattr(sys, "stdin", io.StringIO("first\nbad\nlast\n"))
-    args = argparse.Namespace(jsonl=True, text=None, census=None, simulate=False, preview=None, json=True, seed=0)
+    args = argparse.Namespace(jsonl=True, text=None, census=None, simulate=False, preview=None, json=True, seed=None,
+                              kb=None)
     assert plan.run(args) == 3
     out, err = capsys.readouterr()
     rows = [json.loads(x) for x in out.splitlines()]
     assert [r["query"] for r in rows] == ["first", "bad", "last"] and "grasp_class" in rows[2]
     assert rows[1]["error"] == "internal error: RuntimeError: a bug" and "line 2" in err
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--seed", "3", "a stapler"], "--seed is the trial's seed: it needs --simulate"),
+    (["--simulate", "--seed", "-1", "a stapler"], "-1 is negative"),
+    (["--jsonl", "--preview", "x.html"], "--preview writes one file"),
+    (["--preview", "{tmp}", "a stapler"], "is a directory, not a file"),
+    (["--preview", "{tmp}/file.txt/x.html", "a stapler"], "is not a directory"),
+    (["--simulate", "--census", "{tmp}/absent.csv", "a stapler"], "no such file"),
+])
+def test_cli_flags_are_checked_before_any_planning(tmp_path, argv, words):
+    (tmp_path / "file.txt").write_text("not a directory")
+    argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
+    # Planner = None: any planning before the check would end in a traceback
+    out = subprocess.run([sys.executable, "-c", "import sys, graspkit.plan as p; p.Planner = None; "
+                          "from graspkit.cli import main; sys.exit(main(sys.argv[1:]))", "plan", *argv],
+                         capture_output=True, text=True)
+    assert out.returncode == 2 and words in out.stderr, out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_trajectory_json_names_its_joints(planner):
+    from graspkit.hand import JOINT_NAMES
+
+    traj = planner.plan("a stapler").to_json()["trajectory"]
+    assert traj["joints"] == list(JOINT_NAMES) and len(traj["servo_targets"][0]) == len(JOINT_NAMES)
+
+
+def test_plan_recalls_from_a_given_knowledge_base(tmp_path):
+    import pandas as pd
+
+    kb = pd.read_csv("data/objects.csv", dtype=str, keep_default_na=False)
+    small = kb[kb["id"].isin(["paper-stapler", "paper-tennis-ball", "paper-calculator"])]
+    small.to_csv(tmp_path / "my_objects.csv", index=False)
+    out = subprocess.run([sys.executable, "-m", "graspkit", "plan", "--json", "--kb", str(tmp_path / "my_objects.csv"),
+                          "a yellow ball"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["matched"]["id"] in set(small["id"])
+
+
+def test_what_the_parser_dropped_is_a_note(planner):
+    notes = planner.plan("a box 10 m long").notes
+    assert any(n.startswith("parser: dropped implausible length '10 m'") for n in notes)
+

@@ -11,3 +11,13 @@ def test_readme_results_match_the_committed_figures():
 def test_table_has_rows_and_formats():
     assert table().count("\n") >= 10
     assert fmt(0.9303, True) == "93.0 %" and fmt(0.98765, False) == "0.988" and fmt(1.0, False) == "1.000"
+
+
+def test_a_quick_run_never_reaches_the_readme(tmp_path):
+    import json
+
+    import pytest
+
+    (tmp_path / "07_robot_trials.json").write_text(json.dumps({"quick": True, "success_paper10": 1.0}))
+    with pytest.raises(ValueError, match="QUICK run"):
+        table(tmp_path)

@@ -12,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from graspkit.exceptions import DataValidationError
 from graspkit.features import VOCABULARY
 from graspkit.kb import load_kb
 from graspkit.scrape import (
@@ -20,9 +21,11 @@ from graspkit.scrape import (
     field_summary,
     map_material,
     pages_to_rows,
+    scrape,
     scrape_file,
     scrape_html,
 )
+from graspkit.scrape.evaluate import load_truth
 from graspkit.scrape.fetch import PoliteFetcher
 from graspkit.scrape.labels import classify_label
 from graspkit.scrape.quantity import find_dimensions, find_length_cm, find_mass_g, parse_number
@@ -127,6 +130,33 @@ def test_missing_fields_say_why():
 def test_missing_file_is_a_clear_error(tmp_path):
     with pytest.raises(ScrapeError, match="no such file"):
         scrape_file(tmp_path / "nope.html")
+
+
+@pytest.mark.parametrize("content, message", [(b"\xff\xfe{}", "not UTF-8 JSON"), (None, "is a directory"),
+                                              (b"[1, 2]", "must be a JSON object"),
+                                              (b'{"name": "x", "a_cm": true, "b_cm": null, "c_cm": null, '
+                                               b'"mass_g": null, "material": null}', "got True")])
+def test_bad_ground_truth_files_are_clear_errors(tmp_path, content, message):
+    path = tmp_path / "page.truth.json"
+    if content is None:
+        path.mkdir()
+    else:
+        path.write_bytes(content)
+    with pytest.raises(DataValidationError, match=message) as info:
+        load_truth(path)
+    assert str(path) in str(info.value)
+
+
+@pytest.mark.parametrize("kwargs, message", [({"delay_s": -1}, "delay_s"), ({"delay_s": float("nan")}, "delay_s"),
+                                             ({"timeout_s": 0}, "timeout_s"), ({"max_bytes": 0}, "max_bytes")])
+def test_fetcher_settings_are_checked_with_a_clear_error(kwargs, message):
+    with pytest.raises(ScrapeError, match=f"{message} must be"):
+        PoliteFetcher(**kwargs)
+
+
+def test_a_malformed_url_is_a_scrape_error_that_names_it():
+    with pytest.raises(ScrapeError, match=r"http://\[::1: not a valid URL"):
+        scrape("http://[::1", fetcher=PoliteFetcher(opener=lambda *a: pytest.fail("fetched")))
 
 
 def test_scraping_is_deterministic():

@@ -5,6 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
+
 from graspkit.cli import main
 
 PAGES = Path(__file__).parent / "pages"
@@ -46,3 +48,20 @@ def test_missing_file_is_reported_and_the_rest_still_scraped(capsys, tmp_path):
 def test_a_url_that_is_not_http_is_refused(capsys):
     assert main(["scrape", "ftp://shop.example/p"]) == 2
     assert "only http and https URLs can be fetched" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("flag, value, message", [("--delay", "-5", ">= 0"), ("--delay", "nan", ">= 0"),
+                                                  ("--timeout", "0", "> 0"), ("--timeout", "-1", "> 0")])
+def test_bad_delay_or_timeout_is_an_argument_error(capsys, flag, value, message):
+    with pytest.raises(SystemExit) as exc:
+        main(["scrape", flag, value, str(PAGES / "amazon_mouse.html")])
+    assert exc.value.code == 2
+    assert f"argument {flag}: must be a finite number {message}, got '{value}'" in capsys.readouterr().err
+
+
+def test_a_malformed_url_is_named_and_the_rest_still_scraped(capsys):
+    assert main(["scrape", "--json", "http://[::1", str(PAGES / "amazon_mouse.html")]) == 2
+    captured = capsys.readouterr()
+    first, second = (json.loads(line) for line in captured.out.splitlines())
+    assert first["error"] == "http://[::1: not a valid URL (Invalid IPv6 URL)"
+    assert second["name"] == "Logi Wireless Mouse M185, Compact, Grey"

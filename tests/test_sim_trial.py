@@ -53,6 +53,11 @@ def test_heavy_object_is_not_held():
     (block(dims_cm=(0.0, 4.0, 3.0)), "invalid_object"),
     (block(dims_cm=(1000.0, 4.0, 3.0)), "invalid_object"),
     (block(mass_g=float("nan")), "invalid_object"),
+    (block(dims_cm=(6.0, 4.0)), "invalid_object"),
+    (TrialSpec.from_features("x", {"a_cm": 5.0, "b_cm": 4.0, "c_cm": 3.0, "mass_g": None}, "rp.b", hand="parallel"),
+     "invalid_object"),  # what ObjectFeatures.to_dict() gives for a missing mass
+    (TrialSpec.from_features("x", {"a_cm": "abc", "b_cm": 4.0, "c_cm": 3.0, "mass_g": 5.0}, "rp.b", hand="parallel"),
+     "invalid_object"),
     (block(grasp_class="xx.y"), "ik_failed"),
     (block(hand="no-such-hand"), "ik_failed"),
     (block(dims_cm=(20.0, 15.0, 3.0)), "ik_failed"),  # wider than the jaws open

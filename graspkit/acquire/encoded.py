@@ -168,6 +168,8 @@ class EncodedKB:
         missing = [f for f in FEATURES if f not in frame.columns]
         if missing:
             raise FeatureError(f"the knowledge base lacks the feature column(s) {', '.join(missing)}")
+        if len(frame) == 0:  # e.g. a header-only CSV: nothing to match against
+            raise FeatureError("the knowledge base has no objects")
         ids = frame["id"].astype(str).tolist() if "id" in frame.columns else None
         return cls.from_encoded(encode_frame(frame), ids)
 

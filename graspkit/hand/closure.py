@@ -17,7 +17,7 @@ import numpy as np
 
 from .ik import DistanceTask, PointTask, solve
 from .kinematics import fk
-from .model import FINGERS, LOWER_RAD, N_JOINTS, UPPER_RAD, HandError, angles_to_servo
+from .model import FINGERS, JOINT_NAMES, LOWER_RAD, N_JOINTS, UPPER_RAD, HandError, angles_to_servo
 from .presets import class_preset
 from .vf import d_vf_mm, finger_alpha, vf_model
 
@@ -74,6 +74,7 @@ class Trajectory:
             "ik_residual_mm": round(self.ik_residual_mm, 4),
             "clamped": self.clamped,
             "fingers": list(self.fingers),
+            "joints": list(JOINT_NAMES),  # the order of angles_rad and servo_targets (servo channels)
             "alpha": np.round(self.alpha, 4).tolist(),
             "finger_alpha": np.round(self.finger_alpha, 4).tolist(),
             "d_vf_mm": np.round(self.d_vf_mm, 2).tolist(),

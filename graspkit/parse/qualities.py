@@ -106,7 +106,28 @@ def _unit_after_number(tokens: list[Token], i: int) -> bool:
 
 
 def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int]:
-    """First noun phrase that names an object; returns (label, its token ids, sentence no.)."""
+    """First noun phrase that names an object; returns (label, its token ids, sentence no.).
+    When none does, a part or a generic noun with a word before it names the object after all
+    ("a plastic cap", "a lid", "wood piece": a description that only names a part is of that part)."""
+    found = _first_label(sentences, strict=True)
+    return found if found[0] is not None else _first_label(sentences, strict=False)
+
+
+def _names_no_object(words: list[Token], strict: bool) -> bool:
+    head = words[-1]
+    if strict:
+        return head.lemma in GENERIC_NOUNS or head.lower in GENERIC_NOUNS or all(
+            w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in _LABEL_MATERIALS
+            or w.lower in GENERIC_NOUNS for w in words)
+    if head.lower in PART_NOUNS or head.lemma in PART_NOUNS:  # "a plastic cap", "a lid"
+        return False
+    if head.lower in GENERIC_NOUNS or head.lemma in GENERIC_NOUNS:  # "wood piece", not "heavy piece"
+        before = words[-2] if len(words) > 1 else None
+        return before is None or not (before.lower in _LABEL_MATERIALS or before.tag.startswith("NN"))
+    return True
+
+
+def _first_label(sentences: list[list[Token]], strict: bool) -> tuple[str | None, set[int], int]:
     for s_no, tokens in enumerate(sentences[:_LABEL_SENTENCES]):
         if not any(t.tag.startswith("NN") for t in tokens):
             continue
@@ -120,10 +141,7 @@ def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int
             if not words:
                 continue
             head = words[-1]
-            if head.lemma in GENERIC_NOUNS or head.lower in GENERIC_NOUNS or all(
-                    w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in _LABEL_MATERIALS
-                    or w.lower in GENERIC_NOUNS
-                    for w in words):
+            if _names_no_object(words, strict):
                 continue
             label_words = [w.lower for w in words]
             ids = set(idx)

@@ -34,13 +34,22 @@ def load_truth(path: Path) -> dict:
         truth = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise DataValidationError(path, None, None, "no ground-truth file for this page") from None
+    except IsADirectoryError:
+        raise DataValidationError(path, None, None, "is a directory, not a ground-truth file") from None
+    except OSError as exc:
+        raise DataValidationError(path, None, None, f"cannot be read ({exc.strerror or exc})") from None
+    except UnicodeDecodeError as exc:
+        raise DataValidationError(path, None, None, f"not UTF-8 JSON ({exc.reason} at byte {exc.start})") from None
     except json.JSONDecodeError as exc:
         raise DataValidationError(path, None, None, f"not valid JSON: {exc}") from None
+    if not isinstance(truth, dict):
+        raise DataValidationError(path, None, None, f"must be a JSON object, got {type(truth).__name__}")
     for key in _TRUTH_KEYS:
         if key not in truth:
             raise DataValidationError(path, None, key, "missing key")
     for key in ("a_cm", "b_cm", "c_cm", "mass_g"):
-        if truth[key] is not None and (not isinstance(truth[key], (int, float)) or truth[key] <= 0):
+        value = truth[key]  # a JSON true/false is an int to Python, not a size
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float)) or value <= 0):
             raise DataValidationError(path, None, key, f"must be a positive number or null, got {truth[key]!r}")
     return truth
 

@@ -47,8 +47,13 @@ class PoliteFetcher:
     def __init__(self, user_agent: str = USER_AGENT, delay_s: float = 2.0, timeout_s: float = 10.0,
                  max_bytes: int = 5_000_000, opener: Callable | None = None,
                  clock: Callable[[], float] = time.monotonic, sleep: Callable[[float], None] = time.sleep):
-        if delay_s < 0 or timeout_s <= 0 or max_bytes <= 0:
-            raise ValueError("delay_s must be >= 0, timeout_s and max_bytes > 0")
+        # written so that NaN fails too: a NaN delay would silently disable the rate limit
+        if not 0 <= delay_s < float("inf"):
+            raise ScrapeError(f"delay_s must be a finite number >= 0, got {delay_s!r}")
+        if not 0 < timeout_s < float("inf"):
+            raise ScrapeError(f"timeout_s must be a finite number > 0, got {timeout_s!r}")
+        if not max_bytes > 0:
+            raise ScrapeError(f"max_bytes must be > 0, got {max_bytes!r}")
         self.user_agent, self.delay_s, self.timeout_s, self.max_bytes = user_agent, delay_s, timeout_s, max_bytes
         self._open = opener or _urlopen
         self._clock, self._sleep = clock, sleep
@@ -95,7 +100,10 @@ class PoliteFetcher:
     def fetch(self, url: str) -> Response:
         """Fetch one page. Raises ScrapeError if it is not http(s), robots.txt forbids it, or the
         request fails."""
-        parts = urlsplit(url)
+        try:
+            parts = urlsplit(url)
+        except ValueError as exc:
+            raise ScrapeError(f"{url}: not a valid URL ({exc})") from None
         if parts.scheme not in ("http", "https") or not parts.netloc:
             raise ScrapeError(f"{url}: only http and https URLs can be fetched")
         rules = self.robots(url)
@@ -132,5 +140,9 @@ def default_fetcher() -> PoliteFetcher:
 
 def is_url(page: str) -> bool:
     """Whether a page is given as a URL ("scheme://..."), not a file path; only http(s) is fetched."""
-    parts = urlsplit(str(page))
-    return bool(parts.scheme) and len(parts.scheme) > 1 and "://" in str(page)
+    text = str(page)
+    try:
+        scheme = urlsplit(text).scheme
+    except ValueError:  # malformed, but meant as a URL: fetch() says what is wrong with it
+        scheme = text.partition("://")[0]
+    return bool(scheme) and len(scheme) > 1 and "://" in text

@@ -105,16 +105,29 @@ class TrialSpec:
     @classmethod
     def from_features(cls, object_id: str, features: Mapping[str, Any], grasp_class: str, **kw: Any) -> TrialSpec:
         """From a KB row (or any mapping with a_cm, b_cm, c_cm, mass_g, shape, material,
-        texture, name)."""
-        dims = tuple(float(features.get(k, np.nan)) for k in ("a_cm", "b_cm", "c_cm"))
-        return cls(object_id=object_id, dims_cm=dims, mass_g=float(features.get("mass_g", np.nan)),  # type: ignore[arg-type]
+        texture, name). A value that is no number is kept as given, so that the trial records
+        it as an ``invalid_object`` naming it."""
+        dims = tuple(_number(features.get(k, np.nan)) for k in ("a_cm", "b_cm", "c_cm"))
+        return cls(object_id=object_id, dims_cm=dims, mass_g=_number(features.get("mass_g", np.nan)),  # type: ignore[arg-type]
                    grasp_class=grasp_class, shape=features.get("shape"), material=features.get("material"),
                    texture=features.get("texture"), name=str(features.get("name") or object_id), **kw)
 
     def features(self) -> dict[str, Any]:
-        a, b, c = self.dims_cm
+        dims = tuple(self.dims_cm) if isinstance(self.dims_cm, (tuple, list, np.ndarray)) else ()
+        if len(dims) != 3:
+            from .objects import InvalidObjectError
+
+            raise InvalidObjectError(f"dims_cm must be 3 numbers (a, b, c), got {self.dims_cm!r}")
+        a, b, c = dims
         return {"a_cm": a, "b_cm": b, "c_cm": c, "mass_g": self.mass_g, "shape": self.shape,
                 "material": self.material, "texture": self.texture, "name": self.name}
+
+
+def _number(value: Any) -> Any:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return value
 
 
 @dataclass(frozen=True, eq=False)

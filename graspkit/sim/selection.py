@@ -82,11 +82,21 @@ class SuccessModel:
         if len(np.unique(y)) < 2:
             raise ValueError(f"SuccessModel.fit needs both successes and failures, got {len(y)} rows of {bool(y[0])}"
                              if len(y) else "SuccessModel.fit got no rows")
-        self.estimator.fit(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float), y)
+        with _one_thread():
+            self.estimator.fit(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float), y)
         return self
 
     def predict_proba(self, X: pd.DataFrame) -> np.ndarray:
-        return self.estimator.predict_proba(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float))
+        with _one_thread():
+            return self.estimator.predict_proba(np.asarray(X[list(FEATURE_COLUMNS)], dtype=float))
+
+
+def _one_thread():
+    """OpenMP threads only slow boosting on a census this small (0.8 s against 0.1 s for one fit
+    on 2 cores, and far worse when another process holds a core); the result is the same."""
+    from threadpoolctl import threadpool_limits
+
+    return threadpool_limits(limits=1, user_api="openmp")
 
 
 def object_folds(object_ids: Sequence[str], n_folds: int, seed: int) -> dict[str, int]:
@@ -146,8 +156,9 @@ def load_training(path: str) -> tuple[pd.DataFrame, np.ndarray]:
     try:
         frame = pd.read_csv(path)
     except FileNotFoundError:
-        raise DataValidationError(path, None, None, "no such file (notebook 07 writes "
-                                  "figures/07_robot_trials_census.csv)") from None
+        raise DataValidationError(path, None, None, "no such file (a relative path is read from the current "
+                                  "directory; the repository ships figures/07_robot_trials_census.csv, "
+                                  "which notebook 07 writes)") from None
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise DataValidationError(path, None, None, f"not a CSV file ({exc})") from None
     except OSError as exc:  # a directory, no permission
