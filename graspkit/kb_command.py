@@ -88,7 +88,7 @@ def check_header(path: Path) -> None:
     header = _header(path)
     if sorted(header) != sorted(KB_COLUMNS):
         extra = sorted(set(header) - set(KB_COLUMNS))
-        problem = f"extra column(s) {', '.join(extra)}" if extra else "duplicated column(s)"
+        problem = f"extra column(s) {', '.join(repr(c) for c in extra)}" if extra else "duplicated column(s)"
         raise DataValidationError(path, None, None, f"{problem}; kb add writes only {', '.join(KB_COLUMNS)}, "
                                   "so it cannot append safely")
 

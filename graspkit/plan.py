@@ -90,7 +90,7 @@ class Planner:
         acquired = ObjectFeatures.from_mapping(self.kb.loc[best["id"]])
         probabilities = self.model.predict_proba([acquired])[0]
         dims, notes = hand_dimensions(parsed.stated, acquired)
-        notes = tuple(f"parser: {w}" for w in parsed.warnings) + notes  # what the description said but was not used
+        notes = tuple(f"parser: {w}" for w in parsed.warnings) + notes  # e.g. an implausible size it dropped
         order = by_probability(probabilities)
         chosen, chosen_by, traj, error = order[0], "argmax", None, None
         if trajectory:

@@ -52,8 +52,9 @@ ROWS: tuple[Row, ...] = (
         "recall top-1, JPD, KB values with 10 % relative noise on the numbers", "92 %", "–", True),
     Row("03_knowledge_acquisition", "recall_top1_hybrid", "recall top-1, JPD + noun phrase (beyond the paper)", "–", "–", True),
     Row("04_feature_ranking", "spearman_vs_paper_bootstrap_median", "RFE ranking: Spearman vs the paper's ranking"),
+    Row("04_feature_ranking", "spearman_vs_paper_impurity", "the same, one fit on all objects (impurity importance)"),
     Row("04_feature_ranking", "spearman_vs_paper_permutation",
-        "the same, permutation importance (less biased towards continuous features)"),
+        "the same, one fit, permutation importance (less biased towards continuous features)"),
     Row("05_grasp_strategy", "cv_f_l", "grasp network F_l, held-out objects with ≥ 9 records", "100 %*", "≥ 95 %", True),
     Row("05_grasp_strategy", "cv_f_m", "grasp network F_m, same protocol", "~80 %*", "≥ 65 %", True),
     Row("05_grasp_strategy", "baselines/random forest/cv_f_m", "Random Forest F_m, same protocol", "–", "< network", True),
@@ -85,6 +86,10 @@ ROWS: tuple[Row, ...] = (
         "the same, seed 1 only (a placement-error draw no training trial used)", "–", "≥ 85 %", True),
     Row("07_robot_trials", "kb_oracle_class_success",
         "ceiling of class choice: eligible objects some class holds (all nine tried, seed 0)", "–", "–", True),
+    Row("07_robot_trials", "success_from_description",
+        "simulated success planned from the descriptions (parse, recall, size; argmax class)", "–", "–", True),
+    Row("07_robot_trials", "success_from_true_features", "the same objects and seeds planned from their true features",
+        "–", "–", True),
     Row("07_robot_trials", "success_fixed_grasp", "baseline: one fixed power grasp for all", "–", "≤ learned − 15 pts", True),
     Row("07_robot_trials", "success_random_feasible", "baseline: a random human-feasible grasp", "–", "–", True),
 )
@@ -118,6 +123,10 @@ def table(figures: Path = FIGURES_DIR) -> str:
         data = json.loads(path.read_text()) if path.exists() else None
         if data is not None and data.get("quick"):  # the README reports full runs only
             raise ValueError(f"{path} is from a QUICK run: run `python -m graspkit.runner --full {row.notebook}`")
+        broken = {arm: n for arm, counts in (data or {}).get("outcomes", {}).items()
+                  if (n := counts.get("internal_error", 0))}
+        if broken:  # a bug recorded as failures would lower the rates silently
+            raise ValueError(f"{path}: trials ended in internal_error ({broken}); fix the bug before reporting")
         ours = fmt(lookup(data, row.key), row.percent) if data is not None else "not run"
         lines.append(f"| {row.what} | {row.paper} | {ours} | {row.target} | `{row.notebook}` |")
     return "\n".join(lines)

@@ -10,8 +10,8 @@ def stdin_lines(command: str) -> Iterator[str]:
     """stdin's lines, each decoded as UTF-8 on its own.
 
     An undecodable byte becomes U+FFFD, with a warning naming the line: strict decoding of a
-    whole block would raise and lose every line of the batch. A CRLF ending becomes ``"\\n"``,
-    as ``graspkit parse --jsonl`` reads it.
+    whole block would raise and lose every line of the batch. A CRLF ending becomes ``"\\n"``;
+    lines end at ``"\\n"`` only (a lone CR does not end one).
     """
     if not hasattr(sys.stdin, "buffer"):  # already text (e.g. io.StringIO)
         yield from sys.stdin

@@ -95,7 +95,7 @@ def test_a_file_with_extra_columns_is_not_appended_to(tmp_path, capsys):
     _shipped_head().assign(colour="red").to_csv(kb, index=False)
     before = kb.read_text()
     assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb)]) == 2
-    assert "extra column(s) colour" in capsys.readouterr().err and kb.read_text() == before
+    assert "extra column(s) 'colour'" in capsys.readouterr().err and kb.read_text() == before
 
 
 def test_an_empty_file_is_a_new_knowledge_base_and_blank_lines_are_an_error(tmp_path, capsys):

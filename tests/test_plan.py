@@ -192,12 +192,13 @@ def test_plan_recalls_from_a_given_knowledge_base(tmp_path):
     import pandas as pd
 
     kb = pd.read_csv("data/objects.csv", dtype=str, keep_default_na=False)
-    small = kb[kb["id"].isin(["paper-stapler", "paper-tennis-ball", "paper-calculator"])]
+    # without the shipped knowledge base's best match for the text (paper-tennis-ball)
+    small = kb[kb["id"].isin(["paper-stapler", "yale-ball", "paper-calculator"])]
     small.to_csv(tmp_path / "my_objects.csv", index=False)
     out = subprocess.run([sys.executable, "-m", "graspkit", "plan", "--json", "--kb", str(tmp_path / "my_objects.csv"),
-                          "a yellow ball"], capture_output=True, text=True)
+                          "a yellow tennis ball"], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
-    assert json.loads(out.stdout)["matched"]["id"] in set(small["id"])
+    assert json.loads(out.stdout)["matched"]["id"] == "yale-ball"
 
 
 def test_what_the_parser_dropped_is_a_note(planner):

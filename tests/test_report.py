@@ -21,3 +21,14 @@ def test_a_quick_run_never_reaches_the_readme(tmp_path):
     (tmp_path / "07_robot_trials.json").write_text(json.dumps({"quick": True, "success_paper10": 1.0}))
     with pytest.raises(ValueError, match="QUICK run"):
         table(tmp_path)
+
+
+def test_internal_errors_never_reach_the_readme(tmp_path):
+    import json
+
+    import pytest
+
+    data = {"success_paper10": 0.9, "outcomes": {"learned": {"success": 9, "internal_error": 1}}}
+    (tmp_path / "07_robot_trials.json").write_text(json.dumps(data))
+    with pytest.raises(ValueError, match="internal_error"):
+        table(tmp_path)

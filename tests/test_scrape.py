@@ -152,6 +152,8 @@ def test_bad_ground_truth_files_are_clear_errors(tmp_path, content, message):
 def test_fetcher_settings_are_checked_with_a_clear_error(kwargs, message):
     with pytest.raises(ScrapeError, match=f"{message} must be"):
         PoliteFetcher(**kwargs)
+    with pytest.raises(ValueError):  # as bad settings always were
+        PoliteFetcher(**kwargs)
 
 
 def test_a_malformed_url_is_a_scrape_error_that_names_it():

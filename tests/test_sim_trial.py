@@ -117,3 +117,15 @@ def test_sensor_and_trace_periods_need_not_divide_each_other():
 def test_periods_must_be_whole_positive_steps(field, value):
     with pytest.raises(ValueError, match=field):
         TrialParams(**{field: value})
+
+
+def test_the_observers_own_error_reaches_the_caller():
+    def broken_camera(event, client, hand, obj):
+        raise KeyError("no camera")
+
+    with pytest.raises(KeyError, match="no camera"):
+        run_trial(block(), observer=broken_camera)
+
+
+def test_numpy_whole_numbers_are_periods():
+    assert TrialParams(sensor_period_steps=np.int64(4)).sensor_period_steps == 4

@@ -37,6 +37,10 @@ def _urlopen(request: urllib.request.Request, timeout: float):
     return urllib.request.urlopen(request, timeout=timeout)  # noqa: S310 - the scheme is checked first
 
 
+class FetchSettingError(ScrapeError, ValueError):
+    """A fetcher setting is out of range (a ValueError too, as configuration errors were)."""
+
+
 class PoliteFetcher:
     """Fetch pages one at a time, obeying robots.txt and a per-host delay.
 
@@ -49,11 +53,11 @@ class PoliteFetcher:
                  clock: Callable[[], float] = time.monotonic, sleep: Callable[[float], None] = time.sleep):
         # written so that NaN fails too: a NaN delay would silently disable the rate limit
         if not 0 <= delay_s < float("inf"):
-            raise ScrapeError(f"delay_s must be a finite number >= 0, got {delay_s!r}")
+            raise FetchSettingError(f"delay_s must be a finite number >= 0, got {delay_s!r}")
         if not 0 < timeout_s < float("inf"):
-            raise ScrapeError(f"timeout_s must be a finite number > 0, got {timeout_s!r}")
+            raise FetchSettingError(f"timeout_s must be a finite number > 0, got {timeout_s!r}")
         if not max_bytes > 0:
-            raise ScrapeError(f"max_bytes must be > 0, got {max_bytes!r}")
+            raise FetchSettingError(f"max_bytes must be > 0, got {max_bytes!r}")
         self.user_agent, self.delay_s, self.timeout_s, self.max_bytes = user_agent, delay_s, timeout_s, max_bytes
         self._open = opener or _urlopen
         self._clock, self._sleep = clock, sleep

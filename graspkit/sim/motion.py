@@ -20,6 +20,10 @@ class TrialFailure(Exception):
         self.reason, self.detail = reason, detail
 
 
+class ObserverError(Exception):
+    """An exception raised by the caller's observer (``run_trial`` lets its cause through)."""
+
+
 def min_jerk(s: float) -> float:
     s = min(max(s, 0.0), 1.0)
     return s * s * s * (10 - 15 * s + 6 * s * s)
@@ -63,7 +67,10 @@ class TrialRun:
 
     def notify(self, event: str) -> None:
         if self.observer is not None:
-            self.observer(event, self.cid, self.loaded.body_id, self.scene.object_id)
+            try:
+                self.observer(event, self.cid, self.loaded.body_id, self.scene.object_id)
+            except Exception as exc:  # the caller's bug, not the trial's: run_trial re-raises it
+                raise ObserverError(exc) from exc
 
     # -- actuation ----------------------------------------------------------------------------
     def move_wrist(self, position: np.ndarray) -> None:

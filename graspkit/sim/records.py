@@ -4,6 +4,7 @@
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from typing import Any
@@ -76,7 +77,7 @@ class TrialParams:
     def __post_init__(self) -> None:
         for name in ("sensor_period_steps", "trace_period_steps"):
             value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+            if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < 1:
                 raise ValueError(f"TrialParams.{name} must be a whole number of steps >= 1, got {value!r}")
 
 

@@ -149,12 +149,12 @@ def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_j
 
 def description_plans(descriptions: pd.DataFrame, kb: pd.DataFrame, strategy: HeldOutStrategy,
                       object_ids: Sequence[str]) -> pd.DataFrame:
-    """The description pipeline of `graspkit plan` for each description of the given objects:
+    """`graspkit plan`'s parse, recall and sizing for each description of the given objects:
     parse, acquire the most similar KB object from the features the description states (the
     hybrid matcher of `graspkit match`, label and features), predict the class from the
-    acquired object's features (with the fold model that did not see the described object),
-    and size the hand on the stated dimensions, the acquired object's for the rest
-    (`graspkit.plan.hand_dimensions`).
+    acquired object's features (the paper's argmax, with the fold model that did not see the
+    described object; not `plan`'s deployable or checked rule), and size the hand on the stated
+    dimensions, the acquired object's for the rest (`graspkit.plan.hand_dimensions`).
 
     Columns: object_id, text, matched_id (None: nothing to match), grasp_class, plan_a_cm,
     plan_b_cm, plan_c_cm.

@@ -43,7 +43,7 @@ import pybullet as p
 from ..taxonomy import split
 from . import approach as ap
 from .hands import Closure, PlanningError, SimHand, get_hand
-from .motion import TrialFailure, TrialRun
+from .motion import ObserverError, TrialFailure, TrialRun
 from .objects import InvalidObjectError, make_object
 from .planning import PlanFailure, base_frame, describe, plan_approach, plan_dims, yaw_quat
 from .records import PHASES, TrialOutcome, TrialSpec
@@ -230,6 +230,8 @@ def run_trial(spec: TrialSpec, physics: PhysicsParams | None = None, observer=No
     info: dict = {}
     try:
         return _attempt(spec, physics, observer, info, fail, t0)
+    except ObserverError as exc:
+        raise exc.__cause__ from None
     except Exception as exc:  # a bug must not end a sweep: recorded with its type, never a success
         info.pop("run", None)  # its trace may be what failed
         return fail("internal_error", f"{type(exc).__name__}: {exc}", info)
