@@ -20,6 +20,10 @@ class TrialFailure(Exception):
         self.reason, self.detail = reason, detail
 
 
+#: An object further than this from the table's centre (or below -0.5 m, above 2 m) has left the scene.
+SCENE_HALF_WIDTH_M = 1.0
+
+
 class ObserverError(Exception):
     """An exception raised by the caller's observer (``run_trial`` lets its cause through)."""
 
@@ -127,10 +131,10 @@ class TrialRun:
         if not np.all(np.isfinite(vals)):
             raise TrialFailure("physics_instability", f"non-finite state in phase {PHASES[self.phase]}")
         v_max = self.prm.max_speed_m_s
-        if np.linalg.norm(lin) > v_max or np.linalg.norm(hlin) > v_max or np.linalg.norm(ang) > 40 * v_max:
+        if np.linalg.norm(lin) > v_max or np.linalg.norm(hlin) > v_max or np.linalg.norm(ang) > self.prm.max_spin_rad_s:
             raise TrialFailure("physics_instability", f"velocity blow-up in phase {PHASES[self.phase]} "
                            f"(object {np.linalg.norm(lin):.1f} m/s, hand {np.linalg.norm(hlin):.1f} m/s)")
-        if abs(pos[0]) > 1.0 or abs(pos[1]) > 1.0 or not -0.5 < pos[2] < 2.0:
+        if abs(pos[0]) > SCENE_HALF_WIDTH_M or abs(pos[1]) > SCENE_HALF_WIDTH_M or not -0.5 < pos[2] < 2.0:
             raise TrialFailure("physics_instability", f"object left the scene in phase {PHASES[self.phase]}")
         self.obj_pos, self.obj_orn = np.array(pos), np.array(orn)
 

@@ -69,63 +69,90 @@ def _object_in_wrist_frame(client: int, hand: int, obj: int) -> tuple[float, ...
 
 def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, info: dict,
              observer=None) -> TrialOutcome:
+    """The phases in order; each raises `TrialFailure` to end the trial. ``info`` collects what
+    a failed trial still reports (`run_trial`'s ``fail``)."""
+    run, grasp = _set_up(scene, spec, hand, closure, info, observer)
+    plan = grasp.wrist
+    _settle(run, plan.pregrasp_position_m)
+    _approach(run, plan.pregrasp_position_m, plan.grasp_position_m)
+    _close(run, info)
+    _squeeze(run, info)
+    result = _lift_and_hold(run, plan.grasp_position_m, info)
+    if spec.params.place and result["outcome"] == "success":
+        _place_and_release(run, plan.grasp_position_m + np.array([0.0, 0.0, spec.params.lift_m]),
+                           plan.grasp_position_m)
+    return TrialOutcome(spec=spec, sim_time_s=run.steps * scene.physics.time_step_s, trace=run.trace(),
+                        approach=info["approach"], grasp_angles_rad=info["grasp_angles_rad"],
+                        object_in_hand=info["object_in_hand"], **result)
+
+
+def _set_up(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, info: dict, observer):
+    """Plan from what the robot believes, place the true object with the seed's localization
+    error (the plan does not know it), park the pre-shaped hand above."""
     prm, cid = spec.params, scene.client
-    gc = split(spec.grasp_class)
     park = np.array([0.0, 0.0, 1.0])
     loaded = hand.load(cid, park, np.array([0.0, 0.0, 0.0, 1.0]))
-    body = loaded.body_id
     try:
-        grasp = plan_approach(cid, spec, gc, hand, loaded, closure)
+        grasp = plan_approach(cid, spec, split(spec.grasp_class), hand, loaded, closure)
     except PlanFailure as exc:
         raise TrialFailure("ik_failed", str(exc)) from None
-    orientation, plan, pre_alpha = grasp.object_orientation_xyzw, grasp.wrist, grasp.pre_alpha
     info["approach"] = describe(grasp, max(0.0, ap.TABLE_CLEARANCE_M - grasp.lowest_m))
-
-    # the true object, placed with the seed's localization error (the plan does not know it)
     rng = np.random.default_rng(spec.seed)
     dxy = np.clip(rng.normal(0.0, prm.position_noise_m, 2), -2 * prm.position_noise_m, 2 * prm.position_noise_m)
     yaw = float(np.clip(rng.normal(0.0, prm.yaw_noise_rad), -2 * prm.yaw_noise_rad, 2 * prm.yaw_noise_rad))
-    scene.add_object(make_object(spec.features()), (float(dxy[0]), float(dxy[1])), yaw_quat(yaw, orientation))
-
-    loaded.reset(closure.at(pre_alpha))
-    p.resetBasePositionAndOrientation(body, list(park), list(plan.orientation_xyzw), physicsClientId=cid)
-    wrist_cid = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], list(park),
+    scene.add_object(make_object(spec.features()), (float(dxy[0]), float(dxy[1])),
+                     yaw_quat(yaw, grasp.object_orientation_xyzw))
+    orientation = grasp.wrist.orientation_xyzw
+    loaded.reset(closure.at(grasp.pre_alpha))
+    p.resetBasePositionAndOrientation(loaded.body_id, list(park), list(orientation), physicsClientId=cid)
+    wrist_cid = p.createConstraint(loaded.body_id, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], list(park),
                                    physicsClientId=cid)
-    run = TrialRun(scene, spec, hand, loaded, closure, wrist_cid, plan.orientation_xyzw, observer)
-    run.alpha = {f: pre_alpha for f in run.fingers}
+    run = TrialRun(scene, spec, hand, loaded, closure, wrist_cid, orientation, observer)
+    run.alpha = {f: grasp.pre_alpha for f in run.fingers}
     info["run"] = run
     run.move_wrist(park)
     run.command_fingers()
+    return run, grasp
 
-    # 1. settle (the hand waits above)
+
+def _settle(run: TrialRun, pregrasp: np.ndarray) -> None:
+    """1. The object comes to rest on the table while the hand waits above; then the hand is
+    put at the pre-grasp pose."""
+    prm, scene = run.prm, run.scene
     run.phase = 0
     run.step(run.n_steps(prm.settle_min_s))
     lin, ang = scene.object_velocity()
-    while np.linalg.norm(lin) > 0.005 or np.linalg.norm(ang) > 0.05:
+    while np.linalg.norm(lin) > prm.rest_speed_m_s or np.linalg.norm(ang) > prm.rest_spin_rad_s:
         if run.steps * scene.physics.time_step_s > prm.settle_max_s:
             raise TrialFailure("timeout", "the object did not come to rest on the table")
-        run.step(run.n_steps(0.05))
+        run.step(run.n_steps(prm.settle_poll_s))
         lin, ang = scene.object_velocity()
-    p.resetBasePositionAndOrientation(body, list(plan.pregrasp_position_m), list(plan.orientation_xyzw),
-                                      physicsClientId=cid)
-    p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=cid)
-    run.move_wrist(plan.pregrasp_position_m)
+    body = run.loaded.body_id
+    p.resetBasePositionAndOrientation(body, list(pregrasp), list(run.orientation), physicsClientId=run.cid)
+    p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=run.cid)
+    run.move_wrist(pregrasp)
 
-    # 2. approach
+
+def _approach(run: TrialRun, pregrasp: np.ndarray, grasp: np.ndarray) -> None:
+    """2. The pre-shaped hand moves in to the grasp pose."""
+    prm = run.prm
     run.phase = 1
-    run.move_wrist_over(plan.pregrasp_position_m, plan.grasp_position_m, prm.approach_duration_s)
-    run.step(run.n_steps(0.1))
+    run.move_wrist_over(pregrasp, grasp, prm.approach_duration_s)
+    run.step(run.n_steps(prm.approach_dwell_s))
     if run.wrist_error() > prm.wrist_tolerance_m:
         raise TrialFailure("timeout", f"the wrist could not reach the grasp pose ({run.wrist_error() * 100:.1f} cm off)")
 
-    # 3. close: each moving finger follows alpha(t) until its fingertip FSR reads the threshold
-    #    (then it presses on by squeeze_alpha), or to the end of its path
-    run.phase = 2
-    moving = [f for f in hand.fingers if f in (closure.moving_fingers or closure.active_fingers)]
-    d_alpha = prm.sensor_period_steps * scene.physics.time_step_s / prm.close_duration_s
-    thr, end_alpha = prm.fsr_threshold_n, closure.max_alpha
 
-    def advance_fingers() -> None:
+def _close(run: TrialRun, info: dict) -> None:
+    """3. Each moving finger follows alpha(t) until its fingertip FSR reads the threshold (then
+    it presses on by squeeze_alpha), or to the end of its path."""
+    prm, closure, cid = run.prm, run.closure, run.cid
+    run.phase = 2
+    moving = [f for f in run.hand.fingers if f in (closure.moving_fingers or closure.active_fingers)]
+    d_alpha = prm.sensor_period_steps * run.scene.physics.time_step_s / prm.close_duration_s
+    thr, end_alpha = prm.fsr_threshold_n, closure.max_alpha
+    while not all(run.stopped[f] or run.alpha[f] >= end_alpha for f in moving):
+        run.step(prm.sensor_period_steps)
         for i, f in enumerate(run.fingers):
             if f in moving and not run.stopped[f]:
                 if run.fsr[i] >= thr:
@@ -133,82 +160,91 @@ def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, inf
                 else:
                     run.alpha[f] = min(end_alpha, run.alpha[f] + d_alpha)
         run.command_fingers(squeeze=True)
-
-    while not all(run.stopped[f] or run.alpha[f] >= end_alpha for f in moving):
-        run.step(prm.sensor_period_steps)
-        advance_fingers()
     alpha_stop = float(np.mean([run.alpha[f] for f in moving])) if moving else 0.0
     opposing = [f for f in closure.active_fingers if f != "thumb"]
-    names = _link_names(cid, body)
+    names = _link_names(cid, run.loaded.body_id)
     pressing = {names[k].split("_")[0] for k, force in run.obj_contact.items() if force >= thr}
     by_fsr = run.stopped.get("thumb", False) and any(run.stopped.get(f, False) or f in pressing for f in opposing)
     info.update(alpha_stop=alpha_stop, stopped_by_fsr=by_fsr)
 
-    # 4. squeeze: the stopped fingers' actuators stall against the object at their force limit
+
+def _squeeze(run: TrialRun, info: dict) -> None:
+    """4. The stopped fingers' actuators stall against the object at their force limit."""
     run.phase = 3
     run.hold_fingers(True)
-    run.step(run.n_steps(prm.squeeze_s))
-    info.update(grasp_angles_rad=tuple(float(v) for v in loaded.angles()),
-                object_in_hand=_object_in_wrist_frame(cid, body, scene.object_id))
+    run.step(run.n_steps(run.prm.squeeze_s))
+    info.update(grasp_angles_rad=tuple(float(v) for v in run.loaded.angles()),
+                object_in_hand=_object_in_wrist_frame(run.cid, run.loaded.body_id, run.scene.object_id))
     if not run.obj_contact:
-        raise TrialFailure("no_contact", f"closure ended at alpha={alpha_stop:.2f} without touching the object")
+        raise TrialFailure("no_contact", f"closure ended at alpha={info['alpha_stop']:.2f} without touching the object")
 
-    # 5.-6. lift and hold, watching the object in the wrist frame
-    def rel_pos() -> np.ndarray:
-        pos, rot = base_frame(cid, body)
-        return rot.T @ (run.obj_pos - pos)
 
-    z0 = float(run.obj_pos[2])
-    rel0 = rel_pos()
-    watch = {"slip": 0.0, "lost": 0}
+class _HoldWatch:
+    """Watches the object in the wrist frame during lift and hold (called every sensor period)."""
 
-    def on_hold_sense() -> None:
-        watch["slip"] = max(watch["slip"], float(np.linalg.norm(rel_pos() - rel0)))
-        info["slip_cm"] = watch["slip"] * 100
-        info["lift_cm"] = (float(run.obj_pos[2]) - z0) * 100
-        watch["lost"] = 0 if run.obj_contact else watch["lost"] + 1
-        if watch["lost"] * prm.sensor_period_steps * scene.physics.time_step_s >= 0.2:
+    def __init__(self, run: TrialRun, info: dict):
+        self.run, self.info = run, info
+        self.z0 = float(run.obj_pos[2])
+        self.rel0 = self.rel_pos()
+        self.slip_m, self.lost_periods = 0.0, 0
+
+    def rel_pos(self) -> np.ndarray:
+        pos, rot = base_frame(self.run.cid, self.run.loaded.body_id)
+        return rot.T @ (self.run.obj_pos - pos)
+
+    def __call__(self) -> None:
+        run, prm = self.run, self.run.prm
+        self.slip_m = max(self.slip_m, float(np.linalg.norm(self.rel_pos() - self.rel0)))
+        self.info["slip_cm"] = self.slip_m * 100
+        self.info["lift_cm"] = (float(run.obj_pos[2]) - self.z0) * 100
+        self.lost_periods = 0 if run.obj_contact else self.lost_periods + 1
+        if self.lost_periods * prm.sensor_period_steps * run.scene.physics.time_step_s >= prm.drop_after_s:
             raise TrialFailure("drop", f"the object left the hand during {PHASES[run.phase]} (slid "
-                           f"{watch['slip'] * 100:.1f} cm first)")
+                                       f"{self.slip_m * 100:.1f} cm first)")
 
+
+def _lift_and_hold(run: TrialRun, grasp: np.ndarray, info: dict) -> dict:
+    """5. Lift and 6. hold, then the verdict: the outcome, its detail and the measurements."""
+    prm, cid = run.prm, run.cid
+    watch = _HoldWatch(run, info)
     run.phase = 4
-    top = plan.grasp_position_m + np.array([0.0, 0.0, prm.lift_m])
-    run.move_wrist_over(plan.grasp_position_m, top, prm.lift_duration_s, on_hold_sense)
+    top = grasp + np.array([0.0, 0.0, prm.lift_m])
+    run.move_wrist_over(grasp, top, prm.lift_duration_s, watch)
     run.phase = 5
-    run.step(run.n_steps(prm.hold_s), on_hold_sense)
-    lift = float(run.obj_pos[2]) - z0
+    run.step(run.n_steps(prm.hold_s), watch)
+    lift = float(run.obj_pos[2]) - watch.z0
     run.notify("hold_end")
+    names = _link_names(cid, run.loaded.body_id)
     held_by = tuple(sorted({names.get(k, str(k)) for k in run.obj_contact}))
-    touches_table = bool(p.getContactPoints(bodyA=scene.object_id, bodyB=scene.table_id, physicsClientId=cid))
-    result = dict(lift_cm=lift * 100, slip_cm=watch["slip"] * 100, alpha_stop=alpha_stop, stopped_by_fsr=by_fsr,
-                  held_by=held_by)
+    touches_table = bool(p.getContactPoints(bodyA=run.scene.object_id, bodyB=run.scene.table_id, physicsClientId=cid))
     if touches_table or not run.obj_contact:
         outcome, detail = "drop", "the object is back on the table at the end of the hold"
     elif lift < prm.min_lift_m:
         outcome, detail = "slip", f"the object rose only {lift * 100:.1f} cm"
-    elif watch["slip"] > prm.slip_limit_m:
-        outcome, detail = "slip", f"the object moved {watch['slip'] * 100:.1f} cm in the hand"
+    elif watch.slip_m > prm.slip_limit_m:
+        outcome, detail = "slip", f"the object moved {watch.slip_m * 100:.1f} cm in the hand"
     else:
         outcome, detail = "success", f"held by {', '.join(held_by)}"
+    return dict(outcome=outcome, detail=detail, lift_cm=lift * 100, slip_cm=watch.slip_m * 100,
+                alpha_stop=info["alpha_stop"], stopped_by_fsr=info["stopped_by_fsr"], held_by=held_by)
 
-    # 7.-8. place and release (for the record; the outcome is decided above)
-    if prm.place and outcome == "success":
-        run.phase = 6
-        run.move_wrist_over(top, plan.grasp_position_m + np.array([0, 0, 0.003]), prm.place_duration_s)
-        run.phase = 7
-        run.hold_fingers(False)
-        n = run.n_steps(prm.release_s)
-        start = dict(run.alpha)
-        for i in range(1, n + 1):
-            for f in run.fingers:
-                run.alpha[f] = start[f] * (1 - i / n)
-                run.stopped[f] = False
-            if i % prm.sensor_period_steps == 0 or i == n:
-                run.command_fingers()
-            run.step(1)
-    return TrialOutcome(spec=spec, outcome=outcome, detail=detail, sim_time_s=run.steps * scene.physics.time_step_s,
-                        trace=run.trace(), approach=info["approach"], grasp_angles_rad=info["grasp_angles_rad"],
-                        object_in_hand=info["object_in_hand"], **result)
+
+def _place_and_release(run: TrialRun, top: np.ndarray, grasp: np.ndarray) -> None:
+    """7. Place and 8. release, for the record: the outcome is decided before."""
+    prm = run.prm
+    run.phase = 6
+    run.move_wrist_over(top, grasp + np.array([0.0, 0.0, prm.place_height_m]), prm.place_duration_s)
+    run.phase = 7
+    run.hold_fingers(False)
+    n = run.n_steps(prm.release_s)
+    start = dict(run.alpha)
+    for i in range(1, n + 1):
+        for f in run.fingers:
+            run.alpha[f] = start[f] * (1 - i / n)
+            run.stopped[f] = False
+        if i % prm.sensor_period_steps == 0 or i == n:
+            run.command_fingers()
+        run.step(1)
 
 
 def run_trial(spec: TrialSpec, physics: PhysicsParams | None = None, observer=None) -> TrialOutcome:
