@@ -106,13 +106,15 @@ def readable(obj: dict[str, Any]) -> str:
     else:
         lines.append(f"metric: {res.metric}")
     if res.n_tied > 1:
+        hint = "" if "label" in res.metric else " (--metric hybrid also weighs the noun phrase)"
         lines.append(f"note: {res.n_tied} knowledge-base objects tie at the best distance; "
-                     "the stated features do not tell them apart (--metric hybrid also weighs the noun phrase)")
-    lines.append(f"{'#':>2}  {'id':<34} {'name':<30} {'a x b x c cm':<17} {'mass g':>8}  "
+                     f"the stated features do not tell them apart{hint}")
+    width = max([34] + [len(str(m["id"])) for m in obj["matches"]])  # ids in full: they are what users type next
+    lines.append(f"{'#':>2}  {'id':<{width}} {'name':<30} {'a x b x c cm':<17} {'mass g':>8}  "
                  f"{'material':<9} {'distance':>8} {'p':>6}")
     for i, m in enumerate(obj["matches"], 1):
         dims = "x".join(_fmt(m[d]) for d in ("a_cm", "b_cm", "c_cm"))
-        lines.append(f"{i:>2}  {str(m['id'])[:34]:<34} {str(m['name'])[:30]:<30} {dims:<17} "
+        lines.append(f"{i:>2}  {str(m['id']):<{width}} {str(m['name'])[:30]:<30} {dims:<17} "
                      f"{_fmt(m['mass_g']):>8}  {_fmt(m['material']):<9} {_fmt(m['distance']):>8} "
                      f"{m['probability']:>6.3f}")
     return "\n".join(lines)

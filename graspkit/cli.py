@@ -23,7 +23,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="graspkit", description=__doc__.splitlines()[0])
+    from . import __version__
+
+    parser = argparse.ArgumentParser(prog="graspkit", description="Knowledge-augmented dexterous grasping for the AR10 hand: "
+                                     "one subcommand per stage of the pipeline.")
+    parser.add_argument("--version", action="version", version=f"graspkit {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (module_name, help_text) in COMMANDS.items():
         try:
@@ -35,6 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
         p = sub.add_parser(name, help=help_text, description=help_text)
         module.add_arguments(p)
         p.set_defaults(_run=module.run)
+    sub.metavar = "{" + ",".join(sub.choices) + "}"  # "required: command" would name an internal dest
     return parser
 
 

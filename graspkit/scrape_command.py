@@ -91,7 +91,19 @@ def run(args: argparse.Namespace) -> int:
             if args.json:
                 out.write(json.dumps({"page": page, "error": str(exc)}, ensure_ascii=False) + "\n")
             continue
-        out.write((json.dumps(result.to_dict(), ensure_ascii=False, allow_nan=False) if args.json
+        out.write((json.dumps(_tidy(result.to_dict()), ensure_ascii=False, allow_nan=False) if args.json
                    else summary(result)) + "\n")
     out.flush()
     return status
+
+
+def _tidy(value):
+    """Floats to 12 significant digits: unit conversions leave binary noise (27.432000000000002)."""
+    if isinstance(value, float):
+        return float(f"{value:.12g}")
+    if isinstance(value, dict):
+        return {k: _tidy(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_tidy(v) for v in value]
+    return value
+

@@ -14,3 +14,13 @@ def test_help_lists_the_built_commands():
 def test_python_dash_m_works():
     out = subprocess.run([sys.executable, "-m", "graspkit", "--help"], capture_output=True, text=True)
     assert out.returncode == 0 and "graspkit" in out.stdout
+
+
+def test_version_and_a_missing_subcommand():
+    from graspkit import __version__
+
+    out = subprocess.run([sys.executable, "-m", "graspkit", "--version"], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.strip() == f"graspkit {__version__}"
+    out = subprocess.run([sys.executable, "-m", "graspkit"], capture_output=True, text=True)
+    assert out.returncode == 2 and "{parse,match,plan,scrape,kb}" in out.stderr
+

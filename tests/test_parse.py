@@ -205,3 +205,11 @@ def test_an_infinite_number_with_a_fraction_tail_does_not_crash(text):
 @pytest.mark.parametrize("text", ["HUNDRED M", "hundred m", "thousand g long", "a million cm"])
 def test_number_words_without_a_value_do_not_crash(text):
     check_valid(text)  # found by the fuzz test: the tagger's CD with no readable value reached a chunk
+
+
+def test_an_implausible_guess_is_warned_about():
+    result = parse("a 4 m by 3 m pole")
+    assert "mass_g" in result.imputed and result.features.mass_g > 200_000
+    assert any(w.startswith("imputed mass_g") and "outside the plausible" in w for w in result.warnings)
+    assert not any(w.startswith("imputed") for w in parse("a 15 cm plastic ruler").warnings)
+

@@ -65,3 +65,9 @@ def test_a_malformed_url_is_named_and_the_rest_still_scraped(capsys):
     first, second = (json.loads(line) for line in captured.out.splitlines())
     assert first["error"] == "http://[::1: not a valid URL (Invalid IPv6 URL)"
     assert second["name"] == "Logi Wireless Mouse M185, Compact, Grey"
+
+
+def test_json_numbers_carry_no_conversion_noise(capsys):
+    assert main(["scrape", "--json", str(PAGES / "amazon_water_bottle.html")]) == 0
+    out = capsys.readouterr().out
+    assert json.loads(out)["a_cm"] == 27.432 and "27.432000000000002" not in out  # 10.8 in x 2.54

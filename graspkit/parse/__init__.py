@@ -21,7 +21,7 @@ from ..exceptions import ParseError
 from ..features import FEATURES, ObjectFeatures
 from .dimensions import assign_dimensions
 from .impute import Priors, default_priors, impute
-from .measures import choose_mass, read_measures
+from .measures import LENGTH_RANGE_CM, MASS_RANGE_G, choose_mass, read_measures
 from .qualities import read_qualities
 from .quantities import annotate
 from .result import JSON_KEYS, ParseResult
@@ -81,9 +81,22 @@ def parse(text: str, *, impute_missing: bool = True, priors: Priors | None = Non
     features, imputed = stated, ()
     if impute_missing and None in _all_features(stated):  # stated.missing(), without a generator
         features, imputed = impute(stated, priors or default_priors(), qualities.mass_hint)
+        warnings += _implausible_guesses(features, imputed)
     if len(warnings) > _MAX_WARNINGS:  # a pathological text must not yield a megabyte of warnings
         warnings = warnings[:_MAX_WARNINGS] + [f"... and {len(warnings) - _MAX_WARNINGS} more warnings"]
     return ParseResult(qualities.label, features, stated, imputed, tuple(warnings))
+
+
+def _implausible_guesses(features: ObjectFeatures, imputed: tuple[str, ...]) -> list[str]:
+    """An imputed size or mass outside the range a stated one must lie in (a stated one there
+    is dropped): scaled from a huge stated size, the guess is no better than the statement."""
+    out = []
+    for name in imputed:
+        lo, hi, unit = (*MASS_RANGE_G, "g") if name == "mass_g" else (*LENGTH_RANGE_CM, "cm")
+        value = getattr(features, name)
+        if name in ("a_cm", "b_cm", "c_cm", "mass_g") and value is not None and not lo <= value <= hi:
+            out.append(f"imputed {name} {value:g} {unit} is outside the plausible {lo:g}-{hi:g} {unit}")
+    return out
 
 
 def warm_up() -> None:
