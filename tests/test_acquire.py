@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from graspkit.acquire import (
@@ -167,6 +167,7 @@ def test_jpd_float64_fallback_for_huge_queries(kb, X):
 @settings(max_examples=60, deadline=None)
 @given(st.lists(st.one_of(st.none(), st.floats(0.1, 5000.0)), min_size=4, max_size=4),
        st.lists(st.one_of(st.none(), st.integers(0, 7)), min_size=5, max_size=5))
+@example(nums=[None, None, None, 1666.0], cats=[None] * 5)  # a mass within 1 g of one in the KB (float32 cancellation)
 def test_jpd_fast_path_equals_log_sum(nums, cats):
     kb = synthetic_kb(30, seed=5)
     values = {f: (None if c is None else VOCABULARY[f][c % len(VOCABULARY[f])]) for f, c in zip(CATEGORICAL, cats)}

@@ -112,7 +112,8 @@ class JointProbabilityDistance:
 
     Ranking by the product needs no logarithm over the KB: one gather for the categorical
     features (a table of products of 1 and 2 per category), then per stated numeric feature
-    subtract, abs, add 1, multiply, in float32 on contiguous columns. The logarithm is taken
+    subtract (in float64, rounded to float32), abs, add 1, multiply, in float32 on contiguous
+    columns. The logarithm is taken
     only when distances are asked for, and sum_i exp(-JPD_i) = sum_i 1/product_i. When the
     product could leave float32's exact range (absurdly large query values) the float64
     log-sum path is used instead.
@@ -138,7 +139,9 @@ class JointProbabilityDistance:
         acc = table.astype(np.float32)[kb.code] if cats_stated else None
         buf = np.empty(kb.n, dtype=np.float32)
         for j, q in query.numeric_stated:
-            np.subtract(kb.numeric32[j], np.float32(q), out=buf)
+            # subtracted in float64, rounded once: raw grams in float32 (1666.6 g is exact to 1e-4 g only)
+            # would cancel catastrophically for near-equal values
+            np.subtract(kb.numeric[j], q, out=buf, casting="same_kind")
             np.abs(buf, out=buf)
             buf += np.float32(1.0)
             if acc is None:

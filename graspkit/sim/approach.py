@@ -21,18 +21,26 @@ The hand's grasp geometry (`planning.contact_geometry`) is read off its own kine
 the closure should meet the object: the grasp centre g midway between its two virtual fingers
 and the closure axis u from the thumb to the opposing one. A hand is described to the planner
 only through these, its collision shapes (`hand_points`) and its palm.
+
+Also here: the 24 axis-aligned `ORIENTATIONS` an object may rest in, and the wrist's way in to
+a planned grasp (`way_in`), which `placement.plan_grasp` uses.
 """
 
 from __future__ import annotations
 
 import functools
+import itertools
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as p
 
 from ..taxonomy import GraspClass
 from .objects import SimObject
+
+if TYPE_CHECKING:  # placement imports this module
+    from .placement import ClosureSamples, HandGeometry
 
 AXES = "abc"
 #: Precision grasps hold a deep object this far [m] in from the face the fingers reach over.
@@ -41,6 +49,8 @@ PINCH_DEPTH_M = 0.02
 PALM_GAP_M = 0.004
 #: The hand starts this far [m] back along its approach.
 PREGRASP_M = 0.06
+#: The pre-shaped hand keeps this much [m] from the object on its way in.
+APPROACH_GAP_M = 0.003
 #: Every hand pose of the closure must stay this far [m] above the table: the table's height
 #: is known and the arm repeats to 0.1 mm; every millimetre lets a round pad reach lower on a thin
 #: object lying there (1 mm held 1.9 points more of the eligible KB objects than 3 mm in a
@@ -75,7 +85,7 @@ class WristPlan:
     pregrasp_position_m: np.ndarray
     orientation_xyzw: np.ndarray
     approach_dir: np.ndarray  # unit vector of the approach in the world
-    #: the pre-shaped hand keeps `placement.APPROACH_GAP_M` from the (believed) object at 4 points
+    #: the pre-shaped hand keeps `APPROACH_GAP_M` from the (believed) object at 4 points
     #: of the last `PREGRASP_M` of its way in (the table is not checked; set before any raise)
     clear_path: bool = True
 
@@ -199,3 +209,43 @@ def orthonormal_to(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     e1 = np.cross(u, helper)
     e1 /= np.linalg.norm(e1)
     return e1, np.cross(u, e1)
+
+
+def _rotations() -> tuple[np.ndarray, ...]:
+    out = []
+    for perm in itertools.permutations(range(3)):
+        for signs in itertools.product((1.0, -1.0), repeat=3):
+            m = np.zeros((3, 3))
+            for col, (row, s) in enumerate(zip(perm, signs)):
+                m[row, col] = s
+            if np.linalg.det(m) > 0:
+                out.append(m)
+    return tuple(out)
+
+
+ORIENTATIONS: tuple[np.ndarray, ...] = _rotations()
+
+
+def min_gap(obj: SimObject, samples: ClosureSamples, centre: np.ndarray, rot_oh: np.ndarray, a: int) -> float:
+    """Smallest gap [m] between the hand at closure sample ``a`` and the object placed in the hand."""
+    local = (samples.points[a] - centre) @ rot_oh
+    return float(np.min(object_sdf(obj, local) - samples.radii))
+
+
+def way_in(obj: SimObject, samples: ClosureSamples, x: np.ndarray, rot_hand: np.ndarray, centre: np.ndarray,
+           rot_oh: np.ndarray, geo: HandGeometry, a_pre: int) -> WristPlan:
+    """The wrist's way in to grasp pose ``x``: straight down, else along the palm line, whichever
+    keeps `APPROACH_GAP_M` (``clear_path`` False when neither does)."""
+    palm_line = rot_hand @ (centre - geo.palm_point)
+    palm_line /= max(np.linalg.norm(palm_line), 1e-9)
+    if palm_line[2] > 0:  # never come up from below
+        palm_line = palm_line * np.array([1.0, 1.0, -1.0])
+    approach, clear = palm_line, False
+    for cand in (np.array([0.0, 0.0, -1.0]), palm_line):
+        gaps = [min_gap(obj, samples, centre + rot_hand.T @ (cand * s * PREGRASP_M), rot_oh, a_pre)
+                for s in (1.0, 0.75, 0.5, 0.25)]
+        if min(gaps) >= APPROACH_GAP_M:
+            approach, clear = cand, True
+            break
+    return WristPlan(grasp_position_m=x, pregrasp_position_m=x - approach * PREGRASP_M,
+                     orientation_xyzw=quat_from_matrix(rot_hand), approach_dir=approach, clear_path=clear)

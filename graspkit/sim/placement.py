@@ -38,7 +38,6 @@ object, then along the line from its palm to the object; when that line is not c
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 from typing import NamedTuple
 
@@ -47,16 +46,18 @@ import numpy as np
 from ..taxonomy import GraspClass
 from .approach import (
     AXES,
+    ORIENTATIONS,
     PALM_GAP_M,
     PINCH_DEPTH_M,
-    PREGRASP_M,
     PRESENTATION,
     TABLE_CLEARANCE_M,
     WristPlan,
     extent_along,
+    min_gap,
     object_sdf,
     orthonormal_to,
     quat_from_matrix,
+    way_in,
 )
 from .objects import SimObject
 
@@ -64,7 +65,6 @@ RAISE_TOLERANCE_M = 0.005
 STABLE_RATIO = 0.25
 PRESHAPE_ALPHAS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
 PRESHAPE_GAP_M = 0.006
-APPROACH_GAP_M = 0.003  # the pre-shaped hand keeps this much on its way in
 N_ROLL = 24
 #: Precision grips are placed this fraction of the object's half-height below its centre when
 #: the table allows (the pads then press on or below the widest section of a round object).
@@ -73,19 +73,6 @@ LOW_GRIP = 0.35
 CONE_MARGIN_RAD = np.radians(3.0)
 
 
-def _rotations() -> tuple[np.ndarray, ...]:
-    out = []
-    for perm in itertools.permutations(range(3)):
-        for signs in itertools.product((1.0, -1.0), repeat=3):
-            m = np.zeros((3, 3))
-            for col, (row, s) in enumerate(zip(perm, signs)):
-                m[row, col] = s
-            if np.linalg.det(m) > 0:
-                out.append(m)
-    return tuple(out)
-
-
-ORIENTATIONS: tuple[np.ndarray, ...] = _rotations()
 
 
 @dataclass(frozen=True, eq=False)
@@ -282,7 +269,7 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
     for pre in PRESHAPE_ALPHAS:
         a_pre = int(np.searchsorted(samples.alphas, pre - 1e-9))
         for i, (centre, rot_oh, cont) in enumerate(placements):
-            clear = pre == 0.0 or (cont.first > a_pre and _min_gap(obj, samples, centre, rot_oh, a_pre) >= PRESHAPE_GAP_M)
+            clear = pre == 0.0 or (cont.first > a_pre and min_gap(obj, samples, centre, rot_oh, a_pre) >= PRESHAPE_GAP_M)
             moving = np.arange(len(samples.alphas))[:, None]
             mask = (moving >= a_pre) & (moving <= cont.stop[None, :])  # each point up to its finger's contact
             if not mask.any():  # everything touches before the pre-shape: keep the pre-shape itself
@@ -315,27 +302,5 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
             break
     assert best is not None
     key, pre, rot_obj, rot_hand, x, centre, rot_oh, lowest, a_pre = best
-    return GraspPlan(quat_from_matrix(rot_obj), _approach(obj, samples, x, rot_hand, centre, rot_oh, geo, a_pre),
+    return GraspPlan(quat_from_matrix(rot_obj), way_in(obj, samples, x, rot_hand, centre, rot_oh, geo, a_pre),
                      pre, lowest, key)
-
-
-def _min_gap(obj: SimObject, samples: ClosureSamples, centre: np.ndarray, rot_oh: np.ndarray, a: int) -> float:
-    local = (samples.points[a] - centre) @ rot_oh
-    return float(np.min(object_sdf(obj, local) - samples.radii))
-
-
-def _approach(obj: SimObject, samples: ClosureSamples, x: np.ndarray, rot_hand: np.ndarray, centre: np.ndarray,
-              rot_oh: np.ndarray, geo: HandGeometry, a_pre: int) -> WristPlan:
-    palm_line = rot_hand @ (centre - geo.palm_point)
-    palm_line /= max(np.linalg.norm(palm_line), 1e-9)
-    if palm_line[2] > 0:  # never come up from below
-        palm_line = palm_line * np.array([1.0, 1.0, -1.0])
-    approach, clear = palm_line, False
-    for cand in (np.array([0.0, 0.0, -1.0]), palm_line):
-        gaps = [_min_gap(obj, samples, centre + rot_hand.T @ (cand * s * PREGRASP_M), rot_oh, a_pre)
-                for s in (1.0, 0.75, 0.5, 0.25)]
-        if min(gaps) >= APPROACH_GAP_M:
-            approach, clear = cand, True
-            break
-    return WristPlan(grasp_position_m=x, pregrasp_position_m=x - approach * PREGRASP_M,
-                     orientation_xyzw=quat_from_matrix(rot_hand), approach_dir=approach, clear_path=clear)
