@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 
 from graspkit.sim import TrialSpec, run_trial
-from graspkit.sim.approach import matrix
-from graspkit.sim.placement import ORIENTATIONS
+from graspkit.sim.approach import ORIENTATIONS, matrix
 
 
 def test_orientations_are_the_24_proper_axis_rotations():

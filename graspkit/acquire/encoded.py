@@ -4,8 +4,8 @@ Every metric works on the one-hot encoding of `graspkit.features.encode` (26 col
 b_cm, c_cm, mass_g in their units, then one column per category value). For speed the KB is
 stored by feature rather than by row:
 
-- ``numeric``: a (4, n) float64 array, one contiguous row per numeric feature, and a float32
-  copy for the JPD hot path (half the memory traffic);
+- ``numeric``: a (4, n) float64 array, one contiguous row per numeric feature (the JPD hot path
+  subtracts in float64 and carries on in float32);
 - ``code``: one uint16 per object combining its five categories (5*8*3*3*3 = 1080 values).
   Any per-column metric term summed over a categorical feature's one-hot columns depends only
   on the object's category, so a query turns the five categorical features into one lookup
@@ -142,10 +142,6 @@ class EncodedKB:
     @property
     def n(self) -> int:
         return self.code.shape[0]
-
-    @cached_property
-    def numeric32(self) -> np.ndarray:
-        return np.ascontiguousarray(self.numeric, dtype=np.float32)
 
     @cached_property
     def numeric_range(self) -> np.ndarray:

@@ -113,10 +113,9 @@ class JointProbabilityDistance:
     Ranking by the product needs no logarithm over the KB: one gather for the categorical
     features (a table of products of 1 and 2 per category), then per stated numeric feature
     subtract (in float64, rounded to float32), abs, add 1, multiply, in float32 on contiguous
-    columns. The logarithm is taken
-    only when distances are asked for, and sum_i exp(-JPD_i) = sum_i 1/product_i. When the
-    product could leave float32's exact range (absurdly large query values) the float64
-    log-sum path is used instead.
+    columns. The logarithm is taken only when distances are asked for, and sum_i exp(-JPD_i) =
+    sum_i 1/product_i. When the product could leave float32's exact range (absurdly large query
+    values) the float64 log-sum path is used instead.
     """
 
     name = "jpd"

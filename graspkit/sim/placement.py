@@ -30,10 +30,11 @@ the best combination, comparing in order:
    wrist.
 
 Pre-shape (the paper's d_start): the hand may start its closure from alpha > 0; the widest
-start (smallest alpha of `PRESHAPE_ALPHAS`) whose best combination meets 1-4 is used. The hand
-comes straight down from `PREGRASP_M` above, unless that runs the pre-shaped hand into the
-object, then along the line from its palm to the object; when that line is not clear either
-(open fingers curving round the object they straddle), the plan says so (`WristPlan.clear_path`).
+start (smallest alpha of `PRESHAPE_ALPHAS`) whose best combination meets 1-4 is used. The wrist's
+way in is `approach.way_in`: straight down from `approach.PREGRASP_M` above, unless that runs the
+pre-shaped hand into the object, then along the line from its palm to the object; when that
+line is not clear either (open fingers curving round the object they straddle), the plan says so
+(`WristPlan.clear_path`).
 """
 
 from __future__ import annotations
@@ -71,8 +72,6 @@ N_ROLL = 24
 LOW_GRIP = 0.35
 #: Contact normals must lie this much inside the friction cone (atan mu) of the closure axis.
 CONE_MARGIN_RAD = np.radians(3.0)
-
-
 
 
 @dataclass(frozen=True, eq=False)

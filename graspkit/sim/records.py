@@ -51,7 +51,7 @@ class TrialParams:
     fsr_threshold_n: float = 1.0
     settle_min_s: float = 0.2
     settle_max_s: float = 1.0
-    settle_poll_s: float = 0.05
+    settle_poll_s: float = 0.05  # how often a settling object is checked for rest
     rest_speed_m_s: float = 0.005  # the object is at rest below this speed and spin
     rest_spin_rad_s: float = 0.05
     approach_duration_s: float = 0.5
@@ -73,7 +73,7 @@ class TrialParams:
     sensor_period_steps: int = 4  # FSRs and the closing targets update at 60 Hz
     trace_period_steps: int = 8  # trace rows at 30 Hz
     max_speed_m_s: float = 5.0  # faster than this is a physics blow-up
-    max_spin_rad_s: float = 200.0  # so is spinning faster than this
+    max_spin_rad_s: float = 200.0  # so is spinning faster than this (fixed: it no longer follows max_speed_m_s)
     drop_after_s: float = 0.2  # no hand contact this long during lift or hold is a drop
     place_height_m: float = 0.003  # the object is set down this far above where it was grasped
     place: bool = True
