@@ -10,17 +10,18 @@ def stdin_lines(command: str) -> Iterator[str]:
     """stdin's lines, each decoded as UTF-8 on its own.
 
     An undecodable byte becomes U+FFFD, with a warning naming the line: strict decoding of a
-    whole block would raise and lose every line of the batch. A CRLF ending becomes ``"\\n"``;
-    lines end at ``"\\n"`` only (a lone CR does not end one).
+    whole block would raise and lose every line of the batch. Universal newlines, as text-mode
+    reading splits: a line ends at LF, CRLF or a lone CR, and comes with ``"\\n"``.
     """
     if not hasattr(sys.stdin, "buffer"):  # already text (e.g. io.StringIO)
         yield from sys.stdin
         return
-    for lineno, raw in enumerate(sys.stdin.buffer, 1):
+    pieces = (piece for chunk in sys.stdin.buffer for piece in chunk.splitlines())
+    for lineno, raw in enumerate(pieces, 1):
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:
             text = raw.decode("utf-8", errors="replace")
             print(f"graspkit {command}: line {lineno}: warning: undecodable bytes replaced by U+FFFD",
                   file=sys.stderr)
-        yield text[:-2] + "\n" if text.endswith("\r\n") else text
+        yield text + "\n"

@@ -74,3 +74,11 @@ def test_jsonl_non_utf8_stdin_gives_no_surrogates():
     rows = [json.loads(line) for line in out.splitlines()]
     assert len(rows) == 2 and rows[1]["mass_g"] == 3000.0
     assert not any("\ud800" <= ch <= "\udfff" for line in out.splitlines() for ch in line)
+
+
+def test_jsonl_line_ends_are_universal():
+    data = b"a mug 9 cm tall\r\na cup 200 g\ra box 5 cm long\n"  # CRLF, a lone CR, LF
+    proc = subprocess.run([sys.executable, "-m", "graspkit", "parse", "--jsonl"], input=data,
+                          capture_output=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert [json.loads(line)["label"] for line in proc.stdout.decode().splitlines()] == ["mug", "cup", "box"]

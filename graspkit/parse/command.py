@@ -59,10 +59,9 @@ def run(args: argparse.Namespace) -> int:
     if args.jsonl:
         if args.text is not None:
             raise ParseError("--jsonl reads descriptions from stdin; do not also give TEXT")
-        stdin = sys.stdin
-        if hasattr(stdin, "buffer"):  # undecodable bytes become U+FFFD instead of a crash
-            stdin = io.TextIOWrapper(stdin.buffer, encoding="utf-8", errors="replace")
-        for line_no, line in enumerate(stdin, start=1):
+        from ..textio import stdin_lines  # undecodable bytes become U+FFFD instead of a crash
+
+        for line_no, line in enumerate(stdin_lines("parse"), start=1):
             result = parse(line.rstrip("\r\n"), impute_missing=impute_missing)
             for w in result.warnings:
                 print(f"graspkit parse: line {line_no}: warning: {w}", file=sys.stderr)
