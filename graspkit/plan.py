@@ -252,9 +252,11 @@ def selected(result: PlanResult, census_csv: str) -> PlanResult:
     from .hand import plan_closure
     from .sim import selection
 
-    chosen, p_success = selection.choose(_success_model(census_csv), _believed_object(result), result.probabilities)
+    chosen, p_success, plannable = selection.choose(_success_model(census_csv), _believed_object(result),
+                                                    result.probabilities)
+    unplannable = "" if plannable else "; the hand can plan no class on the believed object, so the trial records why"
     result = replace(result, chosen_by=f"success model: {p_success[CLASSES.index(chosen)]:.2f} predicted to hold "
-                     f"({result.grasp_class}: {p_success[CLASSES.index(result.grasp_class)]:.2f})")
+                     f"({result.grasp_class}: {p_success[CLASSES.index(result.grasp_class)]:.2f}){unplannable}")
     if chosen == result.grasp_class:
         return result
     from .hand import HandError

@@ -83,7 +83,7 @@ ROWS: tuple[Row, ...] = (
     Row("07_robot_trials", "success_kb_selected",
         "the same, class the learned success model picks (held out by object)", "–", "≥ 85 %", True),
     Row("07_robot_trials", "success_kb_selected_by_seed/1",
-        "the same, seed 1 only (a placement-error draw no training trial used)", "–", "≥ 85 %", True),
+        "the same, seed 1 only (placement-error draws no training trial used)", "–", "≥ 85 %", True),
     Row("07_robot_trials", "kb_oracle_class_success",
         "ceiling of class choice: eligible objects some class holds (all nine tried, seed 0)", "–", "–", True),
     Row("07_robot_trials", "success_from_description",

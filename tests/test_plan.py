@@ -135,6 +135,24 @@ def test_a_census_trained_success_model_chooses_the_class_to_execute(planner, tm
         run(parser.parse_args(["--census", str(path), "a tennis ball"]))
 
 
+def test_the_success_models_choice_says_when_no_class_can_be_planned(planner, monkeypatch):
+    import numpy as np
+
+    from graspkit import plan
+    from graspkit.sim import feasibility, selection
+    from graspkit.sim.feasibility import GraspCheck
+
+    class Flat(selection.SuccessModel):
+        def predict_proba(self, X):
+            return np.tile([0.5, 0.5], (len(X), 1))
+
+    monkeypatch.setattr(plan, "_success_model", lambda census_csv: Flat())
+    result = plan.selected(planner.plan(CALCULATOR), "census.csv")
+    assert "can plan no class" not in result.chosen_by
+    monkeypatch.setattr(feasibility, "check_grasp", lambda features, c: GraspCheck(c, False, "cannot size it"))
+    result = plan.selected(planner.plan(CALCULATOR), "census.csv")
+    assert "the hand can plan no class on the believed object" in result.chosen_by
+
 def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
     from graspkit import plan
 

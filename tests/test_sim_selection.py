@@ -121,8 +121,8 @@ def test_the_prior_breaks_ties():
     plannable = [c for c in CLASSES if check_grasp(cube, c).planned]
     picks = []
     for pr in (prior, prior[::-1]):
-        chosen, p = selection.choose(Flat(), cube, pr)
-        assert (p == 0.5).all() and chosen == max(plannable, key=lambda c: pr[CLASSES.index(c)])
+        chosen, p, can_plan = selection.choose(Flat(), cube, pr)
+        assert can_plan and (p == 0.5).all() and chosen == max(plannable, key=lambda c: pr[CLASSES.index(c)])
         picks.append(chosen)
     assert picks[0] != picks[1]
 
@@ -177,5 +177,5 @@ def test_choose_ranks_every_class_when_the_hand_can_plan_none(monkeypatch):
             return np.stack([1 - p, p], axis=1)
 
     cube = dict(a_cm=4.0, b_cm=4.0, c_cm=4.0, mass_g=60.0, shape="compact", material="wood", texture="smooth")
-    chosen, p = selection.choose(Favour(), cube, [1 / 9] * 9)
-    assert chosen == "wt.c" and p[CLASSES.index("wt.c")] == 1.0  # as held_out_choices ranks such objects
+    chosen, p, can_plan = selection.choose(Favour(), cube, [1 / 9] * 9)
+    assert not can_plan and chosen == "wt.c" and p[CLASSES.index("wt.c")] == 1.0  # as held_out_choices ranks such objects

@@ -129,3 +129,18 @@ def test_the_observers_own_error_reaches_the_caller():
 
 def test_numpy_whole_numbers_are_periods():
     assert TrialParams(sensor_period_steps=np.int64(4)).sensor_period_steps == 4
+
+
+def test_placement_error_is_drawn_per_seed_and_object():
+    prm = TrialParams()
+    errors = {(oid, s): block(object_id=oid, seed=s).placement_error() for oid in ("block", "cup") for s in (0, 1)}
+    assert errors[("block", 0)] == block(object_id="block", seed=0, grasp_class="wh.bc").placement_error()
+    assert len(set(errors.values())) == 4  # neither the seed nor the object alone decides the draw
+    for dx, dy, yaw in errors.values():
+        assert max(abs(dx), abs(dy)) <= 2 * prm.position_noise_m and abs(yaw) <= 2 * prm.yaw_noise_rad
+
+
+def test_the_object_is_placed_with_its_drawn_error(held):
+    dx, dy, _ = block().placement_error()
+    first = held.trace.object_pos_m[0]
+    assert np.allclose(first[:2], (dx, dy), atol=5e-4)  # where the settle phase starts

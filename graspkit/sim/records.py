@@ -5,6 +5,7 @@
 from __future__ import annotations
 
 import numbers
+import zlib
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from typing import Any
@@ -34,7 +35,7 @@ class TrialParams:
     object in the hand above this is a slip (the lab used 4 cm sideways; we count 3 cm in any
     direction, the stricter test). position_noise_m /
     yaw_noise_rad: standard deviations of the object's placement error (the camera's
-    localization), drawn from the trial seed. wrist_max_force_n: force (and torque, N m) cap
+    localization), drawn from the trial seed and the object's id (`TrialSpec.placement_error`). wrist_max_force_n: force (and torque, N m) cap
     of the wrist constraint, above the Sawyer's 4 kg payload.
 
     back_drivable: True (default) gives plain pybullet position motors, which yield at their force
@@ -91,7 +92,8 @@ class TrialParams:
 @dataclass(frozen=True)
 class TrialSpec:
     """One trial: an object (its true physical features), the grasp class, the dimensions the
-    planner believes (default: the true ones) and the seed of the placement noise.
+    planner believes (default: the true ones) and the seed of the placement noise, which is
+    drawn per (seed, object id): the objects of a sweep get independent errors.
 
     dims_cm need not be sorted or valid: an impossible object is a recorded failure.
     """
@@ -119,6 +121,17 @@ class TrialSpec:
         return cls(object_id=object_id, dims_cm=dims, mass_g=_number(features.get("mass_g", np.nan)),  # type: ignore[arg-type]
                    grasp_class=grasp_class, shape=features.get("shape"), material=features.get("material"),
                    texture=features.get("texture"), name=str(features.get("name") or object_id), **kw)
+
+    def placement_error(self) -> tuple[float, float, float]:
+        """The object's localization error (dx [m], dy [m], yaw [rad]), each normal with the
+        `TrialParams` deviation and clipped at two deviations. Its stream is keyed by the seed
+        and the object's id (CRC-32), so the same seed gives every object its own draw, the same
+        for every class tried on it."""
+        prm = self.params
+        rng = np.random.default_rng([self.seed, zlib.crc32(str(self.object_id).encode())])
+        dxy = np.clip(rng.normal(0.0, prm.position_noise_m, 2), -2 * prm.position_noise_m, 2 * prm.position_noise_m)
+        yaw = np.clip(rng.normal(0.0, prm.yaw_noise_rad), -2 * prm.yaw_noise_rad, 2 * prm.yaw_noise_rad)
+        return float(dxy[0]), float(dxy[1]), float(yaw)
 
     def features(self) -> dict[str, Any]:
         dims = tuple(self.dims_cm) if isinstance(self.dims_cm, (tuple, list, np.ndarray)) else ()

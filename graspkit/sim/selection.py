@@ -12,14 +12,15 @@ The model (`SuccessModel`, scikit-learn's histogram gradient boosting, fixed set
 stopping, so a fit is deterministic) is always evaluated held out: `held_out_choices` splits
 the objects into folds and predicts each object's classes with the model fitted on the other
 folds' objects only, so no object's own trials are in the data its choice was learned from.
-The trials are of one seed (one draw of the localization error, the same for every object);
-the notebook re-runs the chosen classes on another seed, which no training trial used.
+The trials are of one seed (one draw of the localization error per object, the same for all
+its classes); the notebook re-runs the chosen classes on another seed, whose draws no training
+trial used.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -131,7 +132,16 @@ def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int
     return best[["grasp_class", "p_success", "fold"]], p_success
 
 
-def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> tuple[str, np.ndarray]:
+class Choice(NamedTuple):
+    """`choose`'s answer: the class, the predicted success of every class (`CLASSES` order),
+    and whether the hand can plan the chosen class (False: it can plan none on the object)."""
+
+    grasp_class: str
+    p_success: np.ndarray
+    plannable: bool
+
+
+def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> Choice:
     """Check every class on one object (``features`` as the robot believes them; ``prior``:
     P^(class | object) over `CLASSES`) and return the plannable class with the highest
     predicted success (ties: the higher prior; any class when the hand can plan none) and the
@@ -142,9 +152,9 @@ def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[flo
     design = pd.DataFrame([design_row(features, c, chk.as_row(), prior[i]) for i, (c, chk) in
                            enumerate(zip(CLASSES, checks))], columns=list(FEATURE_COLUMNS))
     p_success = model.predict_proba(design)[:, 1]
-    plannable = [i for i, chk in enumerate(checks) if chk.planned] or list(range(len(CLASSES)))
-    best = max(plannable, key=lambda i: (p_success[i], prior[i]))
-    return CLASSES[best], p_success
+    planned = [i for i, chk in enumerate(checks) if chk.planned]
+    best = max(planned or range(len(CLASSES)), key=lambda i: (p_success[i], prior[i]))
+    return Choice(CLASSES[best], p_success, bool(planned))
 
 
 def load_training(path: str) -> tuple[pd.DataFrame, np.ndarray]:

@@ -12,8 +12,9 @@ constraint ever acts on the object: it is held by contact forces alone.
 
 Before the trial, `planning.plan_approach` decides from what the robot believes (the planning
 dimensions, the object at its nominal place) how the object rests on the table, where the
-wrist goes and the hand's pre-shape; the true object is then placed with the seed's
-localization error (`TrialParams.position_noise_m`, `yaw_noise_rad`), which the plan ignores.
+wrist goes and the hand's pre-shape; the true object is then placed with the localization error of the seed and the object
+(`TrialSpec.placement_error`; `TrialParams.position_noise_m`, `yaw_noise_rad`), which the plan
+ignores.
 
 State machine (sim time; the world is reset per trial, so a seed gives bit-identical results):
 
@@ -87,9 +88,9 @@ def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, inf
 
 
 def _set_up(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, info: dict, observer):
-    """Plan from what the robot believes, place the true object with the seed's localization
-    error (the plan does not know it), park the pre-shaped hand above."""
-    prm, cid = spec.params, scene.client
+    """Plan from what the robot believes, place the true object with its localization error
+    (the plan does not know it), park the pre-shaped hand above."""
+    cid = scene.client
     park = np.array([0.0, 0.0, 1.0])
     loaded = hand.load(cid, park, np.array([0.0, 0.0, 0.0, 1.0]))
     try:
@@ -97,11 +98,8 @@ def _set_up(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, info
     except PlanFailure as exc:
         raise TrialFailure("ik_failed", str(exc)) from None
     info["approach"] = describe(grasp, max(0.0, ap.TABLE_CLEARANCE_M - grasp.lowest_m))
-    rng = np.random.default_rng(spec.seed)
-    dxy = np.clip(rng.normal(0.0, prm.position_noise_m, 2), -2 * prm.position_noise_m, 2 * prm.position_noise_m)
-    yaw = float(np.clip(rng.normal(0.0, prm.yaw_noise_rad), -2 * prm.yaw_noise_rad, 2 * prm.yaw_noise_rad))
-    scene.add_object(make_object(spec.features()), (float(dxy[0]), float(dxy[1])),
-                     yaw_quat(yaw, grasp.object_orientation_xyzw))
+    dx, dy, yaw = spec.placement_error()
+    scene.add_object(make_object(spec.features()), (dx, dy), yaw_quat(yaw, grasp.object_orientation_xyzw))
     orientation = grasp.wrist.orientation_xyzw
     loaded.reset(closure.at(grasp.pre_alpha))
     p.resetBasePositionAndOrientation(loaded.body_id, list(park), list(orientation), physicsClientId=cid)
