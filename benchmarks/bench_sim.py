@@ -5,7 +5,9 @@ a full knowledge-base sweep < 10 min on 2 cores.
     .venv/bin/python benchmarks/bench_sim.py --no-sweep  # the single-trial ratios only
 
 One trial: a representative AR10 trial (the paper's wood piece, rc.bc), run ``--repeats`` times
-after one warm-up in this process. Reported: simulated seconds per wall-clock second of the
+after one warm-up in this process; then the spread of the ratio over the paper's 10 objects
+(each with the humans' most frequent class, seed 0; the best of ``--repeats`` runs), since a
+trial's cost depends on how many contacts its grasp makes. Reported: simulated seconds per wall-clock second of the
 whole `run_trial` call (planning with the hand's IK, scene set-up, the physics, the trace), and
 its peer in the same process: the bare pybullet stepping of the same world (the AR10 and the
 object, same engine settings, same number of steps) with no trial logic, i.e. the most a trial
@@ -75,10 +77,24 @@ def main(argv: list[str] | None = None) -> int:
           f"(target >= {TARGET_REALTIME:g}x: {'met' if rt_trial >= TARGET_REALTIME else 'NOT met'})")
     print(f"  bare stepping    median {np.median(bare):.3f} s  -> {rt_bare:5.1f}x real time (peer)")
     print(f"  trial / bare wall-time ratio {np.median(wall) / np.median(bare):.2f}")
+
+    # one object's trial is one contact configuration: the spread over the paper's 10 objects
+    kb, labels = load_kb(), load_labels()
+    rows, human = kb.set_index("id"), study.human_top(labels)
+    ratios = []
+    for oid in study.paper10_ids(labels):
+        s10 = TrialSpec.from_features(oid, rows.loc[oid], human[oid], seed=0, keep_trace=True)
+        o = min((run_trial(s10, physics) for _ in range(args.repeats)), key=lambda o: o.wall_time_s)
+        if o.sim_time_s == 0.0:  # planning failed before any physics: no ratio to report
+            print(f"  {oid:28s} {human[oid]:6s} {o.outcome:12s} (no physics ran)")
+            continue
+        ratios.append(o.sim_time_s / o.wall_time_s)
+        print(f"  {oid:28s} {human[oid]:6s} {o.outcome:12s} {o.sim_time_s:5.2f} s simulated -> {ratios[-1]:5.1f}x")
+    print(f"  the paper's objects with a simulated trial ({len(ratios)}; human class, seed 0, best of "
+          f"{args.repeats}): median {np.median(ratios):.1f}x, range {min(ratios):.1f}-{max(ratios):.1f}x")
     if args.no_sweep:
         return 0
 
-    kb, labels = load_kb(), load_labels()
     strategy = study.HeldOutStrategy(kb, labels)
     t0 = time.perf_counter()
     sweep = sweep_kb(kb, lambda r: strategy.predict(r["id"]), n_jobs=args.jobs, physics=physics)

@@ -270,7 +270,8 @@ def selected(result: PlanResult, census_csv: str) -> PlanResult:
 
 def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
     """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in
-    (`_believed_object`). Deterministic for a seed; failures are outcomes."""
+    (`_believed_object`). Deterministic for a seed (the placement error is drawn per seed and
+    matched object); failures are outcomes."""
     from .sim import TrialSpec, eligibility, run_trial
 
     believed = _believed_object(result)

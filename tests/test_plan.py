@@ -153,6 +153,7 @@ def test_the_success_models_choice_says_when_no_class_can_be_planned(planner, mo
     result = plan.selected(planner.plan(CALCULATOR), "census.csv")
     assert "the hand can plan no class on the believed object" in result.chosen_by
 
+
 def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
     from graspkit import plan
 

@@ -144,3 +144,10 @@ def test_the_object_is_placed_with_its_drawn_error(held):
     dx, dy, _ = block().placement_error()
     first = held.trace.object_pos_m[0]
     assert np.allclose(first[:2], (dx, dy), atol=5e-4)  # where the settle phase starts
+
+
+@pytest.mark.parametrize("seed", [-1, 1.5, None, True])
+def test_a_seed_must_be_a_whole_number_from_zero(seed):
+    with pytest.raises(ValueError, match="TrialSpec.seed must be a whole number >= 0"):
+        block(seed=seed)
+    assert block(seed=np.int64(3)).placement_error() == block(seed=3).placement_error()

@@ -112,6 +112,10 @@ class TrialSpec:
     params: TrialParams = field(default_factory=TrialParams)
     keep_trace: bool = True
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.seed, numbers.Integral) or isinstance(self.seed, bool) or self.seed < 0:
+            raise ValueError(f"TrialSpec.seed must be a whole number >= 0, got {self.seed!r}")
+
     @classmethod
     def from_features(cls, object_id: str, features: Mapping[str, Any], grasp_class: str, **kw: Any) -> TrialSpec:
         """From a KB row (or any mapping with a_cm, b_cm, c_cm, mass_g, shape, material,

@@ -13,8 +13,9 @@ stopping, so a fit is deterministic) is always evaluated held out: `held_out_cho
 the objects into folds and predicts each object's classes with the model fitted on the other
 folds' objects only, so no object's own trials are in the data its choice was learned from.
 The trials are of one seed (one draw of the localization error per object, the same for all
-its classes); the notebook re-runs the chosen classes on another seed, whose draws no training
-trial used.
+its classes), so the folds already keep each object's draw out of the model that chooses for
+it; the notebook also re-runs the chosen classes on another seed, whose draws no training trial
+used.
 """
 
 from __future__ import annotations
@@ -144,8 +145,9 @@ class Choice(NamedTuple):
 def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[float]) -> Choice:
     """Check every class on one object (``features`` as the robot believes them; ``prior``:
     P^(class | object) over `CLASSES`) and return the plannable class with the highest
-    predicted success (ties: the higher prior; any class when the hand can plan none) and the
-    predictions over `CLASSES`: the rule `held_out_choices` measures."""
+    predicted success (ties: the higher prior; any class when the hand can plan none), the
+    predictions over `CLASSES`, and whether the chosen class is plannable (`Choice`): the rule
+    `held_out_choices` measures."""
     from .feasibility import check_grasp
 
     checks = [check_grasp(features, c) for c in CLASSES]
