@@ -4,7 +4,8 @@
     python -m graspkit.report --write    # replace it in README.md (between the markers)
 
 `tests/test_report.py` fails when README.md and the committed figures disagree, so every
-number in the README is one a notebook computed.
+number in the README is one a notebook computed. A value whose JSON has a sibling
+``<key>_ci95`` ([low, high]) is shown with that 95 % interval in parentheses.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ class Row:
     paper: str = "–"
     target: str = "–"
     percent: bool = False
+    decimals: int | None = None  # fixed decimals instead of `fmt`'s default (e.g. points: 1)
 
 
 ROWS: tuple[Row, ...] = (
@@ -90,7 +92,13 @@ ROWS: tuple[Row, ...] = (
         "simulated success planned from the descriptions (parse, recall, size; argmax class)", "–", "–", True),
     Row("07_robot_trials", "success_from_true_features", "the same objects and seeds planned from their true features",
         "–", "–", True),
+    Row("07_robot_trials", "description_minus_truth_points",
+        "planned from the descriptions − from the true features, points, paired by description", decimals=1),
     Row("07_robot_trials", "success_fixed_grasp", "baseline: one fixed power grasp for all", "–", "≤ learned − 15 pts", True),
+    Row("07_robot_trials", "learned_minus_fixed_points", "learned grasp (argmax) − fixed grasp, points, paired by object",
+        "–", "≥ 15", decimals=1),
+    Row("07_robot_trials", "selected_minus_planned_points",
+        "learned success model − planner-checked rule, points, paired by object", decimals=1),
     Row("07_robot_trials", "success_random_feasible", "baseline: a random human-feasible grasp", "–", "–", True),
 )
 
@@ -106,14 +114,36 @@ def lookup(data: dict[str, Any], key: str) -> Any:
     return value
 
 
-def fmt(value: Any, percent: bool) -> str:
+def interval(data: dict[str, Any], key: str) -> tuple[float, float] | None:
+    """The 95 % interval stored beside ``key`` (``<key>_ci95``), if the notebook wrote one."""
+    try:
+        lo, hi = lookup(data, f"{key}_ci95")
+    except (KeyError, TypeError, ValueError):
+        return None
+    return float(lo), float(hi)
+
+
+def fmt(value: Any, percent: bool, decimals: int | None = None) -> str:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return str(value)
     if percent:
-        return f"{100 * value:.1f} %"
+        return f"{100 * value:.{1 if decimals is None else decimals}f} %"
+    if decimals is not None:
+        return f"{value:.{decimals}f}"
     if value == 0 or 0.01 <= abs(value) < 100:
         return f"{value:.3f}"
     return f"{value:.3g}" if abs(value) >= 1e-3 else f"{value:.1e}"
+
+
+def value_cell(data: dict[str, Any], row: Row) -> str:
+    """The "ours" cell: the value, and its 95 % interval when the notebook stored one."""
+    out = fmt(lookup(data, row.key), row.percent, row.decimals)
+    ci = interval(data, row.key)
+    if ci is not None:
+        lo, hi = (fmt(v, row.percent, row.decimals) for v in ci)
+        dash = " to " if min(ci) < 0 else "–"  # "-2.2–1.8" would read as a range from a range
+        out += f" ({lo.removesuffix(' %')}{dash}{hi})"
+    return out
 
 
 def table(figures: Path = FIGURES_DIR) -> str:
@@ -127,7 +157,7 @@ def table(figures: Path = FIGURES_DIR) -> str:
                   if (n := counts.get("internal_error", 0))}
         if broken:  # a bug recorded as failures would lower the rates silently
             raise ValueError(f"{path}: trials ended in internal_error ({broken}); fix the bug before reporting")
-        ours = fmt(lookup(data, row.key), row.percent) if data is not None else "not run"
+        ours = value_cell(data, row) if data is not None else "not run"
         lines.append(f"| {row.what} | {row.paper} | {ours} | {row.target} | `{row.notebook}` |")
     return "\n".join(lines)
 

@@ -149,6 +149,20 @@ def bootstrap(values: Mapping[str, np.ndarray] | np.ndarray, *, n_boot: int = 20
     return out["x"] if single else out
 
 
+def ratio_bootstrap(numerators: np.ndarray, denominators: np.ndarray, *, n_boot: int = 2000, seed: int = 0,
+                    level: float = 0.95) -> Interval:
+    """Interval of sum(numerators) / sum(denominators) with the objects resampled: a pooled rate
+    over objects with unequal numbers of trials (each object's trials stay together)."""
+    num, den = np.asarray(numerators, float), np.asarray(denominators, float)
+    if num.shape != den.shape:
+        raise ValueError(f"one numerator and one denominator per object: shapes {num.shape} and {den.shape}")
+    idx = _indices(len(num), n_boot, seed)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ratios = num[idx].sum(axis=1) / den[idx].sum(axis=1)
+    lo, hi = np.nanpercentile(ratios, [(1 - level) / 2 * 100, (1 + level) / 2 * 100])
+    return Interval(float(num.sum() / den.sum()), float(lo), float(hi))
+
+
 def paired_bootstrap(a: np.ndarray, b: np.ndarray, *, n_boot: int = 2000, seed: int = 0,
                      level: float = 0.95) -> Interval:
     """Interval of mean(a) - mean(b) for two per-object score arrays on the same objects."""

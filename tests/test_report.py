@@ -32,3 +32,16 @@ def test_internal_errors_never_reach_the_readme(tmp_path):
     (tmp_path / "07_robot_trials.json").write_text(json.dumps(data))
     with pytest.raises(ValueError, match="internal_error"):
         table(tmp_path)
+
+
+def test_an_interval_beside_a_value_is_shown_with_it():
+    from graspkit.report import Row, value_cell
+
+    data = {"success_paper10": 0.9, "success_paper10_ci95": [0.78, 0.98], "nested": {"rate": 0.5}}
+    assert value_cell(data, Row("07_robot_trials", "success_paper10", "", percent=True)) == "90.0 % (78.0–98.0 %)"
+    assert value_cell(data, Row("07_robot_trials", "nested/rate", "", percent=True)) == "50.0 %"  # none stored
+    points = {"gap": 18.1, "gap_ci95": [13.2, 23.0]}
+    assert value_cell(points, Row("07_robot_trials", "gap", "")) == "18.100 (13.200–23.000)"
+    assert value_cell(points, Row("07_robot_trials", "gap", "", decimals=1)) == "18.1 (13.2–23.0)"
+    around_zero = {"gap": -0.3, "gap_ci95": [-2.2, 1.8]}
+    assert value_cell(around_zero, Row("07_robot_trials", "gap", "", decimals=1)) == "-0.3 (-2.2 to 1.8)"

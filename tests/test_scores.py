@@ -10,6 +10,7 @@ from graspkit.scores import (
     human_modes,
     paired_bootstrap,
     per_object,
+    ratio_bootstrap,
     score,
     score_with_intervals,
 )
@@ -124,6 +125,19 @@ def test_paired_bootstrap_detects_a_real_difference():
     with pytest.raises(ValueError, match="same objects"):
         paired_bootstrap(a, b[:10])
 
+
+def test_ratio_bootstrap_pools_objects_with_unequal_trials():
+    rng = np.random.default_rng(0)
+    trials = rng.integers(1, 6, 150).astype(float)
+    successes = rng.binomial(trials.astype(int), 0.4).astype(float)
+    iv = ratio_bootstrap(successes, trials, seed=1)
+    assert iv.value == successes.sum() / trials.sum()  # the pooled rate, not the mean of per-object rates
+    assert iv.lo < iv.value < iv.hi and iv.hi - iv.lo < 0.2
+    assert ratio_bootstrap(successes, trials, seed=1) == iv
+    same = ratio_bootstrap(trials, trials)
+    assert (same.lo, same.value, same.hi) == (1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match="one numerator and one denominator"):
+        ratio_bootstrap(successes, trials[:5])
 
 def test_score_with_intervals_has_every_metric():
     truth = np.array([CALCULATOR, TENNIS] * 10)
