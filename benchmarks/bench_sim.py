@@ -7,8 +7,8 @@ a full knowledge-base sweep < 10 min on 2 cores.
 One trial: a representative AR10 trial (the paper's wood piece, rc.bc), run ``--repeats`` times
 after one warm-up in this process; then the spread of the ratio over the paper's 10 objects
 (each with the humans' most frequent class, seed 0; the best of ``--repeats`` runs), since a
-trial's cost depends on how many contacts its grasp makes. Reported: simulated seconds per wall-clock second of the
-whole `run_trial` call (planning with the hand's IK, scene set-up, the physics, the trace), and
+trial's cost depends on how many contacts its grasp makes. Reported: simulated seconds per
+wall-clock second of the whole `run_trial` call (planning with the hand's IK, scene set-up, the physics, the trace), and
 its peer in the same process: the bare pybullet stepping of the same world (the AR10 and the
 object, same engine settings, same number of steps) with no trial logic, i.e. the most a trial
 could get at these settings. Their ratio is the trial machinery's overhead.

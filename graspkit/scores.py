@@ -156,6 +156,8 @@ def ratio_bootstrap(numerators: np.ndarray, denominators: np.ndarray, *, n_boot:
     num, den = np.asarray(numerators, float), np.asarray(denominators, float)
     if num.shape != den.shape:
         raise ValueError(f"one numerator and one denominator per object: shapes {num.shape} and {den.shape}")
+    if not den.sum() > 0:
+        raise ValueError(f"the denominators must add up to more than 0, got {den.sum()}")
     idx = _indices(len(num), n_boot, seed)
     with np.errstate(invalid="ignore", divide="ignore"):
         ratios = num[idx].sum(axis=1) / den[idx].sum(axis=1)

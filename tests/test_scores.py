@@ -138,6 +138,8 @@ def test_ratio_bootstrap_pools_objects_with_unequal_trials():
     assert (same.lo, same.value, same.hi) == (1.0, 1.0, 1.0)
     with pytest.raises(ValueError, match="one numerator and one denominator"):
         ratio_bootstrap(successes, trials[:5])
+    with pytest.raises(ValueError, match="add up to more than 0"):
+        ratio_bootstrap(successes, np.zeros_like(trials))
 
 def test_score_with_intervals_has_every_metric():
     truth = np.array([CALCULATOR, TENNIS] * 10)

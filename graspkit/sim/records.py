@@ -33,10 +33,10 @@ class TrialParams:
     back-drivable). lift_m / lift_duration_s: wrist lift. hold_s: the hold checked after it.
     min_lift_m: the object must rise at least this much. slip_limit_m: relative motion of the
     object in the hand above this is a slip (the lab used 4 cm sideways; we count 3 cm in any
-    direction, the stricter test). position_noise_m /
-    yaw_noise_rad: standard deviations of the object's placement error (the camera's
-    localization), drawn from the trial seed and the object's id (`TrialSpec.placement_error`). wrist_max_force_n: force (and torque, N m) cap
-    of the wrist constraint, above the Sawyer's 4 kg payload.
+    direction, the stricter test). position_noise_m / yaw_noise_rad: standard deviations of the
+    object's placement error (the camera's localization), drawn from the trial seed and the
+    object's id (`TrialSpec.placement_error`). wrist_max_force_n: force (and torque, N m) cap of
+    the wrist constraint, above the Sawyer's 4 kg payload.
 
     back_drivable: True (default) gives plain pybullet position motors, which yield at their force
     limit. False models the AR10's leadscrew actuators, which a load cannot push back: from the

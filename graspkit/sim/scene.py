@@ -13,9 +13,9 @@ Physical parameters (all SI unless the name says otherwise):
   30 / 50 / 100 / 150 iterations was 0.125 / 0.25 / 0.29 / 0.30, so 100 is converged within one
   trial in a hundred and a third faster than 150. A 1/120 s step (100 iterations) ran notebook
   07's class census 1.4x faster but held 17.1 % of its trials against 21.0 % (development run),
-  the lost ones mostly dropped during the lift. pybullet's default sequential-impulse solver:
-  its MLCP projected Gauss-Seidel (``constraintSolverType``) ran one trial 17.9x real time
-  against 12.0x but held 17.9 % of the census's trials against 21.0 % (development runs);
+  the lost ones mostly dropped during the lift. The solver is pybullet's default (sequential
+  impulse): its MLCP projected Gauss-Seidel (``constraintSolverType``) ran one trial 17.9x real
+  time against 12.0x but held 17.9 % of the census's trials against 21.0 % (development runs);
   gravity 9.81 m/s^2 (the lab used 10);
 - table: a static 0.8 x 0.8 x 0.04 m slab, lateral friction 1.0 (Bullet multiplies
   coefficients, so the object-table pair gets the object's coefficient);

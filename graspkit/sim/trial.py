@@ -12,12 +12,12 @@ constraint ever acts on the object: it is held by contact forces alone.
 
 Before the trial, `planning.plan_approach` decides from what the robot believes (the planning
 dimensions, the object at its nominal place) how the object rests on the table, where the
-wrist goes and the hand's pre-shape; the true object is then placed with the localization error of the seed and the object
-(`TrialSpec.placement_error`; `TrialParams.position_noise_m`, `yaw_noise_rad`), which the plan
-ignores.
+wrist goes and the hand's pre-shape; the true object is then placed with the localization
+error of the seed and the object (`TrialSpec.placement_error`; `TrialParams.position_noise_m`,
+`yaw_noise_rad`), which the plan ignores.
 
-State machine (sim time; the world is reset per trial, so a spec (its seed and object) gives bit-identical
-results):
+State machine (sim time; the world is reset per trial, so a spec, its seed and object, gives
+bit-identical results):
 
 1. settle: the object rests on the table (failure ``timeout`` if it never comes to rest);
 2. approach: the pre-shaped hand moves from the pre-grasp pose to the grasp pose (``timeout``
