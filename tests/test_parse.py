@@ -213,3 +213,107 @@ def test_an_implausible_guess_is_warned_about():
     assert any(w.startswith("imputed mass_g") and "outside the plausible" in w for w in result.warnings)
     assert not any(w.startswith("imputed") for w in parse("a 15 cm plastic ruler").warnings)
 
+
+
+# -- review fixes, second round --------------------------------------------------------------
+
+def stated(text):
+    r = parse(text, impute_missing=False)
+    return r, (r.stated.a_cm, r.stated.b_cm, r.stated.c_cm, r.stated.mass_g)
+
+
+@pytest.mark.parametrize("text, a", [
+    ("a 1/2-inch dowel", 1.27), ("a 1½-inch dowel", 3.81), ("a ½-inch dowel", 1.27),
+    ("a 1-1/2-inch dowel", 3.81), ("a 3/4-in. dowel", 1.905), ("a 2.5-inch dowel", 6.35),
+    ("a 10-3/4-inch dowel", 27.305),
+])
+def test_a_fraction_glued_to_its_unit_is_read(text, a):
+    r, (got_a, b, c, mass) = stated(text)
+    assert r.label == "dowel" and got_a == pytest.approx(a) and (b, c, mass) == (None, None, None)
+
+
+@pytest.mark.parametrize("text, dims", [
+    ("it weighs half of a kilo", (None, None, None, 500.0)),
+    ("half of an inch thick", (None, None, 1.27, None)),
+    ("three-quarters of an inch thick", (None, None, 1.905, None)),
+    ("one-half inch thick", (None, None, 1.27, None)),
+    ("a three-quarter inch dowel", (1.905, None, None, None)),
+    ("two and three-quarters inches long", (6.985, None, None, None)),
+    ("an inch and a half thick", (None, None, 3.81, None)),  # the folded tail keeps "thick"
+    ("a foot and a half long, an inch and a half wide", (45.72, 3.81, None, None)),
+])
+def test_fraction_phrases(text, dims):
+    r, got = stated(text)
+    assert got == tuple(None if v is None else pytest.approx(v) for v in dims)
+    assert r.label in (None, "dowel")  # no fraction word is left over as a label ("three-quarters")
+
+
+@pytest.mark.parametrize("text", [
+    "a 5 kg capacity scale weighing 1 kg", "a scale with 5 kg capacity, weighs 1 kg",
+    "a scale weighing 1 kg, with a maximum load of 5 kg",
+])
+def test_the_capacity_is_the_mass_next_to_the_capacity_word(text):
+    r, (*_, mass) = stated(text)
+    assert mass == 1000.0
+    assert any("'5 kg'" in w and "capacity" in w for w in r.warnings), r.warnings
+
+
+@pytest.mark.parametrize("text, dims, label", [
+    ("a foot pump, 30 cm long", (30.0, None, None, None), "foot pump"),
+    ("a gram scale 15 cm wide", (None, 15.0, None, None), "gram scale"),
+    ("a pound cake", (None, None, None, None), "pound cake"),
+    ("a foot pump, 30 long", (None, None, None, None), "foot pump"),  # "foot" lends no unit either
+    # a unit before a dimension word, a preposition or a separator is still a measure
+    ("a ruler, a foot long", (30.48, None, None, None), "ruler"),
+    ("a bag of flour, a pound", (None, None, None, 453.59237), "bag of flour"),
+    ("a plate a foot across", (30.48, 30.48, None, None), "plate"),
+    ("a tile, a foot square", (30.48, 30.48, None, None), "tile"),
+    ("a board a foot x 6 inches", (30.48, 15.24, None, None), "board"),
+])
+def test_a_unit_word_that_modifies_a_noun_is_no_measure(text, dims, label):
+    r, got = stated(text)
+    assert got == tuple(None if v is None else pytest.approx(v) for v in dims) and r.label == label
+
+
+@pytest.mark.parametrize("filler", [150, 197, 198, 199, 200, 201, 399, 400])
+def test_a_measure_on_a_chunking_window_boundary_is_read(filler):
+    r, (a, *_) = stated("word " * filler + "15 cm long box")
+    assert a == 15.0 and r.warnings == ()
+
+
+@pytest.mark.parametrize("text, dims", [
+    ("12-10 cm long", (11.0, None, None, None)),  # a range written high to low is still a range
+    ("between 12 and 10 cm long", (11.0, None, None, None)),
+    ("weighs 1 000 g", (None, None, None, 1000.0)),  # a space between groups of three digits
+    ("weighs 12 345.5 g", (None, None, None, 12345.5)),
+    ("15 cm - 10 cm", (15.0, 10.0, None, None)),  # two measures, each with its unit, stay two
+])
+def test_descending_ranges_and_digit_groups(text, dims):
+    r, got = stated(text)
+    assert got == tuple(None if v is None else pytest.approx(v) for v in dims)
+    assert not any("implausible" in w for w in r.warnings)
+
+
+def test_a_size_without_a_unit_is_warned_once_with_the_whole_triple():
+    r, _ = stated("a box 12 x 5 x 3")
+    assert [w for w in r.warnings if "without a unit" in w] == ["ignored '12 x 5 x 3': a size without a unit"]
+
+
+@pytest.mark.parametrize("text, label", [
+    ("Dimensions (L x W x H): 12 x 5 x 3 cm", None),
+    ("H 10cm W 5cm D 3cm", None),
+    ("a 12 cm² tile", "tile"),
+    ("a 3M tape roll", "3m tape roll"),
+    ("a 5G phone", "5g phone"),
+])
+def test_labels_without_dimension_letters_or_split_units(text, label):
+    assert parse(text, impute_missing=False).label == label
+
+
+@pytest.mark.parametrize("text, warning", [
+    ("a box -1e400 cm", "not a finite number"),  # raised OverflowError: read as a number word
+    ("a box -1/2 cm", "= -0.5 cm"),  # was read as the integer part of -0.5: "= 0 cm"
+])
+def test_signed_numbers_are_not_number_words(text, warning):
+    r = parse(text, impute_missing=False)
+    assert r.stated.a_cm is None and any(warning in w for w in r.warnings), r.warnings

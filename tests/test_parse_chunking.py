@@ -95,3 +95,27 @@ def test_triples_and_prefixed_dimensions():
 
 def test_counts_are_not_chunked():
     assert chunks("a pack of 12 pencils") == []
+
+
+_MEASURE_TAGS = ["CD", "NNU", "NNM", "NNV", "XBY", "JJD", "NND", "IN", "DT", "EQ", "JJ", "RB"]
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(st.tuples(st.lists(st.sampled_from(_MEASURE_TAGS), max_size=4),
+                          st.sampled_from(["NN", ",", "VBZ"])), max_size=30))
+def test_windows_never_split_a_chunk(runs):
+    """Windows are cut next to a tag no rule names, so chunking by windows is chunking it all at once."""
+    import graspkit.parse.chunking as chunking
+
+    tags = [t for run, sep in runs for t in run + [sep]]
+    tokens = [Token(str(i), str(i), i, i + 1, None, tag=t) for i, t in enumerate(tags)]
+
+    def shape(nodes):
+        return [(n.label, n.leaves()) if isinstance(n, Chunk) else n for n in nodes]
+
+    whole = shape(_QUANT.chunk(list(range(len(tags))), tags))
+    saved, chunking.MAX_CHUNK_TOKENS = chunking.MAX_CHUNK_TOKENS, 10
+    try:
+        assert shape(chunk_quantities(tokens)) == whole
+    finally:
+        chunking.MAX_CHUNK_TOKENS = saved

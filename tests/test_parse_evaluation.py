@@ -92,3 +92,18 @@ def test_unknown_split_names_the_cell(tmp_path):
     pd.DataFrame([row]).to_csv(path, index=False)
     with pytest.raises(DataValidationError, match=r"column 'split'.*dev, test, holdout1, holdout2, holdout3"):
         load_descriptions(path)
+
+
+@pytest.mark.parametrize("a, b, c, column", [
+    ("10", "2", "5", "stated_c_cm"), ("2", "10", "", "stated_b_cm"), ("3", "", "5", "stated_c_cm"),
+    ("", "2", "5", "stated_c_cm"),
+])
+def test_dimensions_out_of_order_name_the_smaller_first_column_that_breaks_it(tmp_path, a, b, c, column):
+    # as graspkit.kb.validate_kb: the column whose value is larger than the one before it
+    path = tmp_path / "d.csv"
+    row = dict.fromkeys(DESCRIPTION_COLUMNS, "")
+    row.update(object_id="paper-calculator", text="a calculator", split="dev", style="metric",
+               stated_a_cm=a, stated_b_cm=b, stated_c_cm=c)
+    pd.DataFrame([row]).to_csv(path, index=False)
+    with pytest.raises(DataValidationError, match=rf"row 1, column '{column}'.*a >= b >= c"):
+        load_descriptions(path)

@@ -11,10 +11,11 @@ from graspkit.parse.impute import default_priors, impute, infer_shape, priors_fr
 
 def toy_kb():
     rows = []
-    # thin objects: b/a = 0.5, c/b = 0.1, density 0.5 g/cm³; long: b/a = 0.1, c/b = 1, density 2
-    for i in range(6):
+    # thin objects: b/a = 0.5, c/b = 0.1, densities with median 0.5 g/cm³ and distinct quartiles (so
+    # "light" and "heavy" differ); long: b/a = 0.1, c/b = 1, density 2
+    for i, rho in enumerate((0.25, 0.4, 0.5, 0.5, 0.6, 0.75)):
         a = 10.0 + i
-        rows.append(dict(id=f"t{i}", a_cm=a, b_cm=a / 2, c_cm=a / 20, mass_g=0.5 * a * a / 2 * a / 20,
+        rows.append(dict(id=f"t{i}", a_cm=a, b_cm=a / 2, c_cm=a / 20, mass_g=rho * a * a / 2 * a / 20,
                          shape="thin", material="plastic", texture="smooth", rigidity="rigid",
                          fragility="sturdy", annotated=""))
         rows.append(dict(id=f"l{i}", a_cm=a, b_cm=a / 10, c_cm=a / 10, mass_g=2.0 * a * (a / 10) ** 2,
@@ -55,9 +56,11 @@ def test_impute_size_from_mass_and_light_heavy():
     f, names = impute(ObjectFeatures(mass_g=100.0, material="plastic", shape="thin"), p)
     assert f.a_cm * f.b_cm * f.c_cm * 0.5 == pytest.approx(100.0, rel=0.02)
     assert {"a_cm", "b_cm", "c_cm"} <= set(names)
-    light, _ = impute(ObjectFeatures(a_cm=10.0, b_cm=5.0, c_cm=1.0), priors_from_kb(toy_kb()), mass_hint="light")
-    heavy, _ = impute(ObjectFeatures(a_cm=10.0, b_cm=5.0, c_cm=1.0), priors_from_kb(toy_kb()), mass_hint="heavy")
-    assert light.mass_g <= heavy.mass_g
+    stated = ObjectFeatures(a_cm=10.0, b_cm=5.0, c_cm=1.0)  # shape inferred: thin
+    light, default, heavy = (impute(stated, p, mass_hint=hint)[0] for hint in ("light", None, "heavy"))
+    assert p.density["shape:thin"] == pytest.approx((0.425, 0.5, 0.575))
+    assert light.shape == "thin" and light.mass_g < default.mass_g < heavy.mass_g
+    assert default.mass_g == pytest.approx(50 * 0.5, rel=0.01)
 
 
 def test_nothing_stated_nothing_imputed():

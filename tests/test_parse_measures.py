@@ -60,3 +60,24 @@ def test_drop_conversions_keeps_different_values():
     a = Measure("length", 15.0, None, -1, 0, 5, "15 cm")
     b = Measure("length", 8.0, None, -1, 7, 11, "8 cm")
     assert drop_conversions("15 cm (8 cm)", [a, b]) == [a, b]
+
+
+@pytest.mark.parametrize("text, mass, capacity", [
+    ("a 5 kg capacity scale weighing 1 kg", 1000.0, "5 kg"),
+    ("a scale with 5 kg capacity, weighs 1 kg", 1000.0, "5 kg"),
+    ("a scale, 1 kg, supports 5 kg", 1000.0, "5 kg"),
+    ("load capacity: 5 kg, weight 2 kg", 2000.0, "5 kg"),
+    ("a hook rated up to 5 kg", None, "5 kg"),
+])
+def test_a_capacity_word_belongs_to_the_nearest_mass(text, mass, capacity):
+    ms, warnings = measures(text)
+    assert [m.value for m in ms if m.quantity == "mass"] == ([] if mass is None else [mass])
+    assert warnings == [f"ignored {capacity!r}: a capacity, not the object's mass"]
+
+
+@pytest.mark.parametrize("text, warning", [
+    ("a box 12 x 5 x 3", "ignored '12 x 5 x 3': a size without a unit"),
+    ("a weight 5 x 3 kg", "ignored '5' in '5 x 3 kg': a size without a unit"),
+])
+def test_a_size_without_a_unit_is_one_warning(text, warning):
+    assert measures(text)[1] == [warning]

@@ -55,3 +55,25 @@ def test_fraction_token_and_midpoint():
 
 def test_an_infinite_number_takes_no_tail():
     assert read_number(["1e400", "1/2", "cm"], 0) == (float("inf"), 1)
+
+
+@pytest.mark.parametrize("word, value", [
+    ("three-quarters", 0.75), ("one-half", 0.5), ("three-quarter", 0.75), ("two-thirds", 2 / 3),
+    ("one-tenth", 0.1),
+])
+def test_hyphenated_fraction_words(word, value):
+    assert number_value(word) == pytest.approx(value)
+
+
+@pytest.mark.parametrize("text, value, consumed", [
+    ("half of a kilo", 0.5, 3),  # "of a" belongs to the number, as in "three quarters of an inch"
+    ("quarter of an inch", 0.25, 3),
+    ("half of the box", 0.5, 1),
+    ("three-quarters of an inch", 0.75, 3),
+    ("one-half inch", 0.5, 1),
+    ("two and three-quarters inches", 2.75, 3),
+    ("one and one-half inches", 1.5, 3),
+    ("twenty-five three-quarters", 25.0, 1),  # a fraction after a number needs its "and"
+])
+def test_read_number_fraction_forms(text, value, consumed):
+    assert read_number(text.split(), 0) == (pytest.approx(value), consumed)

@@ -171,3 +171,24 @@ def test_card_is_a_material_only_when_stated_as_one(text, material, label):
 ])
 def test_nylon_is_fabric_in_textile_objects(text, material):
     assert q(text).material == material
+
+
+# -- review fixes, second round --------------------------------------------------------------
+
+@pytest.mark.parametrize("text, material", [
+    ("it is not made of glass", None),  # the negation is before "made", not before the material
+    ("it is not made of plastic, it is made of metal", "metal"),
+    ("a box that isn't made of wood", None),
+    ("not made of glass but of plastic", "plastic"),
+    ("a No. 2 wooden pencil", "wood"),  # "No." is the number sign, not a negation
+    ("no wooden parts", None),
+    ("a paper clip", None),  # the exclusion holds for the "...paper" words too
+    ("a box of paper clips", None),
+    ("a sheet of wallpaper", "paper"),
+])
+def test_negations_and_false_materials(text, material):
+    assert q(text).material == material
+
+
+def test_no_before_a_number_does_not_negate_other_qualities():
+    assert q("a No. 2 fragile pencil").fragility == "fragile"

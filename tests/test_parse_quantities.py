@@ -61,3 +61,38 @@ def test_separators_and_dimension_words():
     assert tags.count("XBY") == 2 and "NND" in tags and "JJD" in tags
     # "long" that follows no measure is an ordinary adjective
     assert ("long", "JJ", None) in tagged("a long handle") or ("long", "RB", None) in tagged("a long handle")
+
+
+# -- review fixes, second round --------------------------------------------------------------
+
+def test_a_folded_fraction_tail_keeps_the_dimension_word():
+    out = [(tag, v) for _, tag, v in tagged("an inch and a half thick")]
+    assert out == [("CD", 1.5), ("NNU", None), ("JJD", None)]
+
+
+@pytest.mark.parametrize("text, value", [
+    ("12-10 cm", 11.0), ("12 to 10 cm", 11.0), ("between 12 and 10 cm", 11.0), ("1 000 g", 1000.0),
+    ("12 345.5 g", 12345.5),
+])
+def test_descending_ranges_and_digit_groups(text, value):
+    cds = [v for _, tag, v in tagged(text) if tag == "CD"]
+    assert cds == [pytest.approx(value)]
+
+
+@pytest.mark.parametrize("text, cds", [
+    ("1 00 g", [1.0, 0.0]), ("1  000 g", [1.0, 0.0]), ("1,000 000 g", [1000.0, 0.0]),  # no groups of three
+    ("2 x 100 g", [2.0, 100.0]),
+])
+def test_digit_groups_need_three_digits_one_space_apart(text, cds):
+    assert [v for _, tag, v in tagged(text) if tag == "CD"] == cds
+
+
+@pytest.mark.parametrize("text", ["a foot pump", "a gram scale", "a pound cake", "the inch marks"])
+def test_a_unit_word_before_its_noun_is_no_unit(text):
+    assert [tag for _, tag, _ in tagged(text) if tag in ("CD", "NNU", "NNM")] == []
+
+
+@pytest.mark.parametrize("text", ["a foot long", "a pound of flour", "an inch diameter", "a foot x 6 inches",
+                                  "a kilo", "100 square cm box", "15 cm box"])
+def test_a_unit_word_before_a_measure_word_stays_a_unit(text):
+    assert any(tag in ("NNU", "NNM", "NNV") for _, tag, _ in tagged(text))

@@ -106,3 +106,10 @@ def test_pos_tag_equals_pattern_tagger_on_any_sentence(words):
     from textblob.en.taggers import PatternTagger
 
     assert pos_tag(words) == [tag for _, tag in PatternTagger().tag(" ".join(words), tokenize=False)]
+
+
+def test_tokenize_fractions_glued_to_units():
+    assert words("a 1/2-inch, ½-in, 1½-ft, 1-1/2-inch dowel") == [
+        ["a", "1/2", "inch", ",", "½", "in", ",", "1½", "ft", ",", "1", "-", "1/2", "inch", "dowel"]]
+    assert words("a 1/2-price, 1-1/2-in-1") == [["a", "1/2-price", ",", "1-1/2-in-1"]]  # not a unit after it
+    assert words("12 cm², 5 in³") == [["12", "cm", "²", ",", "5", "in", "³"]]

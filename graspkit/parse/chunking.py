@@ -231,9 +231,36 @@ def chunk_quantities(tokens: list[Token]) -> list[Chunk | int]:
     if len(leaves) <= MAX_CHUNK_TOKENS:
         return parser.chunk(leaves, tags)
     out: list[Chunk | int] = []
-    for k in range(0, len(leaves), MAX_CHUNK_TOKENS):
-        out += parser.chunk(leaves[k:k + MAX_CHUNK_TOKENS], tags[k:k + MAX_CHUNK_TOKENS])
+    k = 0
+    while k < len(leaves):
+        end = _window_end(tags, k)
+        out += parser.chunk(leaves[k:end], tags[k:end])
+        k = end
     return out
+
+
+def _window_end(tags: list[str], k: int) -> int:
+    """End of the chunking window that starts at tags[k]: at most MAX_CHUNK_TOKENS tags, cut next
+    to a tag no chunk rule names ("NN", ","), so that no chunk is split. Rules match runs of
+    their tags only, so chunking each side of such a tag alone gives the same chunks."""
+    end = min(len(tags), k + MAX_CHUNK_TOKENS)
+    if end == len(tags):
+        return end
+    named = _quant_tags()
+    for cut in range(end, k + MAX_CHUNK_TOKENS // 2, -1):
+        if tags[cut - 1] not in named or tags[cut] not in named:
+            return cut
+    return end  # half a window of measure tags: pathological input, cut anywhere
+
+
+@lru_cache(maxsize=1)
+def _quant_tags() -> frozenset[str]:
+    """Every tag QUANT_GRAMMAR's rules name (its chunk labels included)."""
+    bodies = re.findall(r"<([^<>]+)>", QUANT_GRAMMAR)
+    tags = frozenset(tag for body in bodies for tag in body.split("|"))
+    if not all(re.fullmatch(r"[A-Z]+", t) for t in tags):  # a regex tag (<NN.*>) would match more
+        raise ValueError(f"QUANT_GRAMMAR must name its tags literally, got {sorted(tags)}")
+    return tags
 
 
 @lru_cache(maxsize=1)

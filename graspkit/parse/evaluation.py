@@ -54,11 +54,18 @@ def load_descriptions(path: Path | str | None = None, kb_ids: set[str] | None = 
             raise DataValidationError(path, i, "stated_material", f"unknown material {row.stated_material!r}")
         if row.split not in SPLITS:
             raise DataValidationError(path, i, "split", f"must be one of {', '.join(SPLITS)}, got {row.split!r}")
-        dims = [getattr(row, f"stated_{d}") for d in DIMENSIONS]
-        known = [d for d in dims if not np.isnan(d)]
-        if known != sorted(known, reverse=True):
-            raise DataValidationError(path, i, "stated_a_cm", f"stated dimensions must satisfy a >= b >= c: {dims}")
+        _check_dimension_order(row, path, i)
     return out
+
+
+def _check_dimension_order(row, path: Path, i: int) -> None:
+    """As graspkit.kb.validate_kb: name the column whose value exceeds the stated one before it."""
+    known = [(f"stated_{d}", getattr(row, f"stated_{d}")) for d in DIMENSIONS]
+    known = [(name, v) for name, v in known if not np.isnan(v)]  # an unstated dimension is skipped
+    for (n1, v1), (n2, v2) in zip(known, known[1:]):
+        if v1 < v2:
+            raise DataValidationError(path, i, n2,
+                                      f"stated dimensions must satisfy a >= b >= c: {n1}={v1} < {n2}={v2}")
 
 
 def parse_descriptions(frame: pd.DataFrame, parser: Callable[[str], ParseResult] = parse) -> pd.DataFrame:

@@ -25,6 +25,11 @@ _CONVERSION_TOLERANCE = 0.12
 #: a quantitative chunk needs one of these besides a number (see chunking.QUANT_GRAMMAR)
 _CHUNK_TAGS = frozenset("NNU NNM NNV XBY JJD NND".split())
 _ZERO_DENOMINATOR = re.compile(r"[-\u2212]?\d+/0+")
+#: right after a mass, these make it a capacity ("a 5 kg capacity scale", "5 kg max")
+_CAPACITY_AFTER = frozenset("capacity max maximum load limit".split())
+#: looking back from a mass for a capacity word stops at these
+_WEIGH_VERBS = frozenset("weigh weighs weighed weighing".split())
+_CLAUSE_BREAKS = frozenset(", ; ( )".split())
 
 
 @dataclass(frozen=True)
@@ -111,6 +116,7 @@ class _Reader:
         group = self._group
         parts = [p for p in node if type(p) is Chunk or tokens[p].tag != "XBY"]
         units = [tokens[p.leaves()[-1]] for p in parts if type(p) is Chunk]
+        unitless = []
         for k, p in enumerate(parts):
             if type(p) is Chunk:
                 self._qty(tokens, p, None, group)
@@ -119,10 +125,14 @@ class _Reader:
             later = [tokens[q.leaves()[-1]] for q in parts[k + 1:] if type(q) is Chunk]
             unit = later[0] if later else (units[-1] if units else self._inherited_unit(tokens, i))
             if unit is None or unit.unit != "length":
-                self.warnings.append(f"ignored {tokens[i].text!r} in {self.text[tokens[i].start:tokens[i].end]!r}:"
-                                     " a size without a unit")
+                unitless.append(tokens[i].text)
                 continue
             self._add("length", tokens[i].value * unit.factor, None, group, [tokens[i]])
+        if unitless:  # one warning for the triple, quoting it whole
+            leaves = node.leaves()
+            triple = self.text[tokens[leaves[0]].start:tokens[leaves[-1]].end]
+            which = "" if len(unitless) == len(parts) else f"{', '.join(map(repr, unitless))} in "
+            self.warnings.append(f"ignored {which}{triple!r}: a size without a unit")
 
     def _dim(self, tokens: list[Token], node: Chunk) -> None:
         # the dimension word is a leaf of the DIM itself (QTY and SIZE hold none)
@@ -159,10 +169,9 @@ class _Reader:
                 elif label == "DIM":
                     self._dim(tokens, node)
                 leaves = node.leaves()
-                first = leaves[0]
                 self._consumed.update([id(tokens[i]) for i in leaves])
                 for m in self.measures[n_before:]:
-                    if m.quantity == "mass" and _is_capacity(tokens, first):
+                    if m.quantity == "mass" and _is_capacity(tokens, leaves[0], leaves[-1]):
                         self.warnings.append(f"ignored {m.text!r}: a capacity, not the object's mass")
                         self.measures.remove(m)
 
@@ -185,8 +194,21 @@ class _Reader:
                                          " that fits no size or mass")
 
 
-def _is_capacity(tokens: list[Token], first: int) -> bool:
-    return any(t.lower in CAPACITY_WORDS for t in tokens[max(0, first - 4):first])
+def _is_capacity(tokens: list[Token], first: int, last: int) -> bool:
+    """Whether the mass of tokens[first:last + 1] is a capacity: "5 kg capacity", "holds up to 5 kg".
+
+    Looking back, a weighing verb, a clause break or another number ends the search ("a 5 kg
+    capacity scale weighing 1 kg"), and a capacity word right after a mass is that mass's.
+    """
+    if last + 1 < len(tokens) and tokens[last + 1].lower in _CAPACITY_AFTER:
+        return True
+    for k in range(first - 1, max(0, first - 4) - 1, -1):
+        t = tokens[k]
+        if t.lower in CAPACITY_WORDS:
+            return not (k and tokens[k - 1].tag == "NNM")
+        if t.tag == "CD" or t.lower in _WEIGH_VERBS or t.lower in _CLAUSE_BREAKS:
+            return False
+    return False
 
 
 def _same_values(a: list[float], b: list[float]) -> bool:

@@ -74,10 +74,11 @@ def number_value(word: str) -> float | None:
         return float(_ONES[w])
     if w in _TENS:
         return float(_TENS[w])
-    if "-" in w:  # twenty-five
+    if "-" in w:  # twenty-five, three-quarters
         tens, _, ones = w.partition("-")
         if tens in _TENS and ones in _ONES and 0 < _ONES[ones] < 10:
             return float(_TENS[tens] + _ONES[ones])
+        return hyphen_fraction(w)
     if w in FRACTION_WORDS and w in ("half", "quarter", "third"):
         return FRACTION_WORDS[w]
     return None
@@ -104,6 +105,14 @@ def _digits_value(w: str) -> float | None:
     return None
 
 
+def hyphen_fraction(w: str) -> float | None:
+    """'three-quarters' -> 0.75, 'one-half' -> 0.5, 'three-quarter' -> 0.75 (a lower-cased word)."""
+    count, _, part = w.partition("-")
+    if part in FRACTION_WORDS and count in _ONES and _ONES[count] > 0:
+        return _ONES[count] * FRACTION_WORDS[part]
+    return None
+
+
 def is_fraction_token(word: str) -> bool:
     """True for tokens that denote a proper fraction: '1/2', '½', 'half', 'quarter'."""
     w = word.lower()
@@ -111,7 +120,9 @@ def is_fraction_token(word: str) -> bool:
 
 
 def _is_word_number(w: str) -> bool:
-    return w in _ONES or w in _TENS or ("-" in w and number_value(w) is not None and not w[0].isdigit())
+    """An integer in words: "fifteen", "twenty-five" (not "three-quarters")."""
+    return w in _ONES or w in _TENS or (  # w[0]: "-5", "-1e400" are signed digits, no words
+        "-" in w and w[0].isalpha() and number_value(w) is not None and hyphen_fraction(w) is None)
 
 
 def read_number(words: list[str], i: int) -> tuple[float, int] | None:
@@ -140,14 +151,16 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
         return _VAGUE[words[i + 1]], j
     if w in ("a", "an") and i + 1 < n and words[i + 1] in _SCALES:  # "a hundred grams"
         return _read_word_integer(words, i + 1)
-    if w in ("half", "quarter"):  # "half a kilo", "quarter inch"
+    if w in ("half", "quarter"):  # "half a kilo", "half of a kilo", "quarter inch"
         j = i + 1
         if j < n and words[j] in ("a", "an"):
-            j += 1
-        return FRACTION_WORDS[w], j
+            return FRACTION_WORDS[w], j + 1
+        return FRACTION_WORDS[w], _skip_of_an(words, j)
     base = number_value(w)
     if base is None or w in FRACTION_WORDS:
         return None
+    if "-" in w and hyphen_fraction(w) is not None:  # "three-quarters (of an)", as "three quarters"
+        return base, _skip_of_an(words, i + 1)
     j = i + 1
     if _is_word_number(w):
         base, j = _read_word_integer(words, i)
@@ -206,6 +219,10 @@ def _read_fraction_tail(words: list[str], j: int) -> tuple[float | None, int]:
             return v, k + 1
     if k < n and k > j and words[k] in _ONES and k + 1 < n and words[k + 1] in _PARTS:
         return _ONES[words[k]] * FRACTION_WORDS[words[k + 1]], _skip_of_an(words, k + 2)
+    if k < n and k > j and "-" in words[k]:  # "two and three-quarters"
+        v = hyphen_fraction(words[k])
+        if v is not None and 0 < v < 1:
+            return v, _skip_of_an(words, k + 1)
     return None, j
 
 

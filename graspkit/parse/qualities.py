@@ -14,11 +14,12 @@ highest rank wins, the earliest mention among equals:
 6. the material of a minor part - handle, grip, cap, lid, strap, button, ...: "a steel knife with
    a wooden handle" is metal.
 
-Not read as materials: negated mentions ("not glass"); "iron" and "wire" as a head noun ("a steam
-iron", "a charging wire"; but "an iron pan", "a wire hanger"); "silver" and "card" outside "made
-of" or "sterling silver" (mostly a colour, "silver duct tape", or an object, "a playing card");
-resemblance words ("a rubbery feel"). Nylon is fabric in a textile object ("running shorts in
-nylon", `TEXTILE_NOUNS`), plastic otherwise.
+Not read as materials: negated mentions ("not glass", "not made of glass"; but "No. 2" is a
+number sign); objects named after a material ("a paper clip", "wood screws"); "iron" and "wire"
+as a head noun ("a steam iron", "a charging wire"; but "an iron pan", "a wire hanger"); "silver"
+and "card" outside "made of" or "sterling silver" (mostly a colour, "silver duct tape", or an
+object, "a playing card"); resemblance words ("a rubbery feel"). Nylon is fabric in a textile
+object ("running shorts in nylon", `TEXTILE_NOUNS`), plastic otherwise.
 A substance that is the object itself ("a bar of soap", "a kitchen sponge") is its material
 (other), as the knowledge base records it. Texture, rigidity and fragility: the first mention,
 with "not fragile" -> sturdy and "slightly rough" -> medium.
@@ -80,6 +81,7 @@ _LABEL_SENTENCES = 4
 _MATERIAL_CUES = frozenset(MATERIALS) | frozenset(first for first, _ in MATERIAL_BIGRAMS)
 #: material words that cannot be an object's name ("card" and "silver" can: "a plastic card")
 _LABEL_MATERIALS = frozenset(MATERIALS) - COLOUR_MATERIALS
+_CONTRASTS = frozenset("but instead rather".split())
 _FALSE_MATERIALS = frozenset({("paper", "clip"), ("paper", "clips"), ("wood", "screw"), ("wood", "screws"),
                               ("glass", "cleaner"), ("tin", "opener"), ("paper", "weight")})
 
@@ -97,7 +99,20 @@ class Qualities:
 
 
 def _negated(tokens: list[Token], i: int) -> bool:
-    return any(t.lower in NEGATIONS for t in tokens[max(0, i - 2):i])
+    return any(_is_negation(tokens, k) for k in range(max(0, i - 2), i))
+
+
+def _is_negation(tokens: list[Token], k: int) -> bool:
+    # "No. 2", "No 10 envelope": before a number "no" is the number sign
+    tok = tokens[k]
+    number_sign = tok.lower == "no" and k + 1 < len(tokens) and tokens[k + 1].tag == "CD"
+    return tok.lower in NEGATIONS and not number_sign
+
+
+def _negated_intro(tokens: list[Token], intro_at: int, i: int) -> bool:
+    """Whether the intro ("made") of the material at i is negated: "not made of glass"; a contrast
+    word between them ends the negation ("not made of glass but of plastic")."""
+    return _negated(tokens, intro_at) and not any(t.lower in _CONTRASTS for t in tokens[intro_at:i])
 
 
 def _unit_after_number(tokens: list[Token], i: int) -> bool:
@@ -113,12 +128,20 @@ def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int
     return found if found[0] is not None else _first_label(sentences, strict=False)
 
 
+def _label_word(tokens: list[Token], i: int) -> str:
+    # "3M tape", "5G phone": letters glued to a number name something with it
+    prev = tokens[i - 1] if i else None
+    if prev is not None and prev.end == tokens[i].start and prev.text.isdigit():
+        return prev.text + tokens[i].lower
+    return tokens[i].lower
+
+
 def _names_no_object(words: list[Token], strict: bool) -> bool:
     head = words[-1]
-    if strict:
+    if strict:  # single letters are dimension names: "(L x W x H)", "H 10cm W 5cm"
         return head.lemma in GENERIC_NOUNS or head.lower in GENERIC_NOUNS or all(
             w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in _LABEL_MATERIALS
-            or w.lower in GENERIC_NOUNS for w in words)
+            or w.lower in GENERIC_NOUNS or len(w.lower) == 1 for w in words)
     if head.lower in PART_NOUNS or head.lemma in PART_NOUNS:  # "a plastic cap", "a lid"
         return False
     if head.lower in GENERIC_NOUNS or head.lemma in GENERIC_NOUNS:  # "wood piece", not "heavy piece"
@@ -143,7 +166,8 @@ def _first_label(sentences: list[list[Token]], strict: bool) -> tuple[str | None
             head = words[-1]
             if _names_no_object(words, strict):
                 continue
-            label_words = [w.lower for w in words]
+            position = {id(tokens[i]): i for i in idx}
+            label_words = [_label_word(tokens, position[id(w)]) for w in words]
             ids = set(idx)
             # "a pack of (12) pencils"
             nxt = next(phrases, None) if head.lemma in COLLECTIVE_NOUNS else None
@@ -188,10 +212,12 @@ def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence:
             intro_at = max([k for k in intros if k <= i], default=-10)
             order = before + i + 1
             nxt = tokens[i + 1] if i + 1 < n else None
+            if nxt is not None and not _FALSE_MATERIALS.isdisjoint(((lower, nxt.lower), (lower, nxt.lemma))):
+                continue  # "a paper clip", "wood screws": named after a material, not made of it
             material = None
             if nxt is not None and (lower, nxt.lower) in MATERIAL_BIGRAMS:
                 material = MATERIAL_BIGRAMS[(lower, nxt.lower)]
-            elif lower in MATERIALS and (nxt is None or (lower, nxt.lower) not in _FALSE_MATERIALS):
+            elif lower in MATERIALS:
                 material = MATERIALS[lower]
             elif tok.lemma in MATERIALS and tok.tag in ("NNS", "NNPS") and lower not in _PLURAL_NOT_MATERIAL:
                 material = MATERIALS[tok.lemma]  # "sponges"
@@ -199,9 +225,9 @@ def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence:
                 material = "paper"  # sandpaper, wallpaper
             elif "-" in lower and lower.split("-")[0] in MATERIALS and lower.split("-")[1] in _MADE_SUFFIXES:
                 material = MATERIALS[lower.split("-")[0]]  # "plastic-coated", "steel-framed"
-            if material is None or _negated(tokens, i):
-                continue
             made_of = 0 <= i - intro_at <= 3
+            if material is None or _negated(tokens, i) or made_of and _negated_intro(tokens, intro_at, i):
+                continue
             if not made_of and (lower in COLOUR_MATERIALS or lower in MODIFIER_MATERIALS
                                 and (nxt is None or not nxt.tag.startswith("NN"))):
                 continue  # "silver tape" (a colour), "a steam iron" (the object itself)

@@ -10,17 +10,23 @@ NNU length unit, NNM mass unit, NNV other measure (ml, fl oz, cm², mAh), XBY th
 from __future__ import annotations
 
 import math
+import re
 
 from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, unit_factor
 from .numbers import is_fraction_token, midpoint, number_value, read_number
 from .tagging import Token
 from .words import FACTS, IS_MEASURE_WORD, MAY_START_NUMBER
 
+#: "1 000 g", "12 345.5 g": the first group and the others of a number written with spaces
+_GROUP_HEAD = re.compile(r"\d{1,3}")
+_GROUP = re.compile(r"\d{3}(?:\.\d+)?")
 _RANGE_WORDS = frozenset("- – — to or".split())
 _SEPARATORS = frozenset("x × * by".split())
 _FRACTION_PARTS = frozenset("half quarter quarters third thirds fifth fifths eighth eighths tenth tenths".split())
 #: every lower-cased word that tag_measure_words may tag; "=" and ":" are symbols, lower == text
 _MEASURE_WORDS = _SEPARATORS | frozenset(DIM_AFTER) | frozenset(DIM_NOUN) | frozenset(("around", "=", ":"))
+#: words before a unit that make it a volume or an area ("16 fl oz", "100 square cm")
+_MEASURE_PREFIXES = frozenset("fl fluid square sq cubic cu".split())
 _QUOTES = frozenset('"”″\'’′#')
 #: after a number, "in" is a preposition when one of these follows ("2 in the box", "7 in diameter")
 _IN_IS_PREPOSITION_BEFORE = frozenset("the a an each all total it its one his her this that".split()) | frozenset(DIM_NOUN)
@@ -30,6 +36,18 @@ def _is_fraction_phrase(tok: Token) -> bool:
     """'a half', 'three quarters', '1/2': the tail of "an inch and three quarters"."""
     return tok.value is not None and 0 < tok.value < 1 and (
         "/" in tok.lower or any(w in _FRACTION_PARTS for w in tok.lower.split()))
+
+
+def _modifies_noun(toks: list[Token], k: int) -> bool:
+    """A unit word toks[k] that is part of a name: after no number, before a noun it modifies ("a
+    foot pump", "a gram scale", "a pound cake"; but "a foot long", "a pound of", "an inch
+    diameter", "100 square cm box" are measures)."""
+    prev = toks[k - 1] if k else None
+    nxt = toks[k + 1] if k + 1 < len(toks) else None
+    if nxt is None or not nxt.tag.startswith("NN") or prev is not None and (
+            prev.tag == "CD" or prev.lower in _MEASURE_PREFIXES):
+        return False
+    return not IS_MEASURE_WORD[nxt.lower] and nxt.lower not in _MEASURE_WORDS and nxt.lemma not in DIM_NOUN
 
 
 def _unit_of(tok: Token, prev: Token | None, nxt: Token | None) -> tuple[str, float] | None:
@@ -60,6 +78,19 @@ def _number_token(toks: list[Token], i: int, j: int, value: float) -> Token:
     return Token(text, lower, toks[i].start, toks[j - 1].end, FACTS[text], tag="CD", lemma=lower, value=value)
 
 
+def _digit_groups(toks: list[Token], i: int) -> int:
+    """End of "1 000" or "12 345.5" starting at toks[i] (digits grouped by threes, one space
+    apart), or i when toks[i] starts no such number."""
+    if not _GROUP_HEAD.fullmatch(toks[i].text):
+        return i
+    j = i + 1
+    while j < len(toks) and toks[j].start == toks[j - 1].end + 1 and _GROUP.fullmatch(toks[j].text):
+        j += 1
+        if "." in toks[j - 1].text:  # a decimal part ends the number
+            break
+    return j if j > i + 1 else i
+
+
 def merge_numbers(toks: list[Token]) -> list[Token]:
     """Collapse number phrases into one CD token: "fifteen and half" -> CD(15.5), "an inch" -> CD(1) inch."""
     words = [t.lower for t in toks]
@@ -68,9 +99,15 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
     while i < n:
         w = words[i]
         facts = toks[i].facts
+        if w[:1].isdigit() and i + 1 < n and toks[i + 1].start == toks[i].end + 1:
+            j = _digit_groups(toks, i)
+            if j > i:  # "1 000 g" is 1000 g, not 1 and an implausible "000 g"
+                out.append(_number_token(toks, i, j, float("".join(words[i:j]))))
+                i = j
+                continue
         if facts.may_start_number if facts.lower == w else MAY_START_NUMBER[w]:
             if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") \
-                    and unit_factor(toks[i + 1].text):
+                    and unit_factor(toks[i + 1].text) and not _modifies_noun(toks, i + 1):
                 out.append(_number_token(toks, i, i + 1, 1.0))
                 i += 1
                 continue
@@ -101,10 +138,12 @@ def tag_units(toks: list[Token]) -> None:
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
         u = _unit_of(tok, prev, nxt)
+        if u is not None and _modifies_noun(toks, i):
+            continue  # "a foot pump": no unit, none to lend to "30 long" either
         if u is not None:
             tok.unit, tok.factor = u
             tok.tag = "NNU" if u[0] == "length" else "NNM"
-            if prev is not None and prev.lower in ("fl", "fluid", "square", "sq", "cubic", "cu"):
+            if prev is not None and prev.lower in _MEASURE_PREFIXES:
                 tok.tag, tok.unit = "NNV", "other"  # "16 fl oz", "100 square cm"
             elif nxt is not None and nxt.start == tok.end and nxt.text in ("2", "3", "²", "³"):
                 tok.tag, tok.unit = "NNV", "other"  # cm², cm3
@@ -125,7 +164,8 @@ def tag_units(toks: list[Token]) -> None:
 def merge_ranges(toks: list[Token]) -> list[Token]:
     """'10-12 cm', '10 to 12 cm', 'between 10 and 12 cm', '15 cm to 20 cm' -> one CD (midpoint).
 
-    '1-1/2' is the mixed number 1.5. A second number not larger than the first is no range.
+    '1-1/2' is the mixed number 1.5. A range may be written high to low ('12-10 cm'); but two
+    measures with their units, the second not larger ('15 cm - 10 cm'), stay two measures.
     """
     out: list[Token] = []
     i, n = 0, len(toks)
@@ -157,7 +197,7 @@ def merge_ranges(toks: list[Token]) -> list[Token]:
                     pass  # "15 cm or 6 inches": a conversion, the first value stands
                 elif toks[j].lower == "-" and is_fraction_token(second.text) and 0 < v2 < 1 and unit_tok is None:
                     tok.value = tok.value + v2  # 1-1/2
-                elif v2 > tok.value >= 0:
+                elif v2 > tok.value >= 0 or (unit_tok is None and tok.value >= v2 >= 0):
                     tok.value = midpoint(tok.value, v2)
                 else:
                     out.append(tok)
@@ -181,6 +221,8 @@ def merge_ranges(toks: list[Token]) -> list[Token]:
 
 def tag_measure_words(toks: list[Token]) -> None:
     """Mark "x"/"by" between numbers (XBY) and dimension words (JJD after a measure, NND nouns)."""
+    # the tail folded into "an inch and a half" is no neighbour: "thick" follows the measure
+    toks = [t for t in toks if t.tag != "DROP"]
     n = len(toks)
     for i, tok in enumerate(toks):
         if tok.lower not in _MEASURE_WORDS and tok.lemma not in DIM_NOUN:

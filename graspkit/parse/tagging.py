@@ -64,11 +64,16 @@ def _hyphen_parts(parts: list[str], start: int) -> list[Token]:
 
 
 def _split_compound(text: str, start: int) -> list[Token]:
-    """'6-inch' -> 6, inch; '30-cm-long' -> 30, cm, long; '3-hole', '4-in-1' stay one word."""
+    """'6-inch' -> 6, inch; '30-cm-long' -> 30, cm, long; '1-1/2-inch' -> 1, -, 1/2, inch;
+    '3-hole', '4-in-1' stay one word."""
     parts = text.split("-")
-    rest = parts[1:]
+    mixed = "/" in parts[1]  # "1-1/2-inch": TOKEN_RE's comp puts a fraction only there
+    rest = parts[2:] if mixed else parts[1:]
     if unit_factor(rest[0]) is not None and not any(ch.isdigit() for p in rest for ch in p):
-        return _hyphen_parts(parts, start)
+        out = _hyphen_parts(parts, start)
+        if mixed:  # the hyphen of a mixed number stays: quantities.merge_ranges reads "1 - 1/2" as 1.5
+            out.insert(1, _token("-", "-", out[0].end, out[0].end + 1))
+        return out
     return [_token(text, text.lower(), start, start + len(text))]
 
 
@@ -112,6 +117,10 @@ def tokenize(text: str) -> list[list[Token]]:
                     and unit_factor(tok_text[:-1])):
                 current.append(_token(tok_text[:-1], lower[:-1], s, e - 1))
                 current.append(_token("x", "x", e - 1, e))
+            elif lower[-1] in "²³" and len(tok_text) > 1 and unit_factor(tok_text[:-1]):
+                # "cm²" as "cm2": the unit and its power (quantities.tag_units makes it an area)
+                current.append(_token(tok_text[:-1], lower[:-1], s, e - 1))
+                current.append(_token(tok_text[-1], tok_text[-1], e - 1, e))
             else:
                 current.append(Token(tok_text, lower, s, e, facts))
             continue

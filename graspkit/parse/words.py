@@ -29,7 +29,9 @@ _FRACS = "½¼¾⅓⅔⅛⅜⅝⅞⅕"
 #: what a token is (tagging.tokenize); the group that matches is the token's kind
 TOKEN_RE = re.compile(
     r"(?P<sci>\d+(?:\.\d+)?[eE][-+]?\d+)"  # "2.5e1" is one number, not 2.5, "e", 1
-    rf"|(?P<comp>\d+(?:\.\d+)?-[^\W\d_][^\W_]*(?:-[^\W_]+)*)"
+    # a number glued to a word: "6-inch", "3-hole"; also a fraction or mixed number, "1/2-inch",
+    # "1½-inch", "½-inch", "1-1/2-inch" (tagging._split_compound splits off a unit)
+    rf"|(?P<comp>(?:\d+(?:\.\d+)?|\d+(?:-\d+)?/\d+|\d*[{_FRACS}])-[^\W\d_][^\W_]*(?:-[^\W_]+)*)"
     rf"|(?P<num>\d+(?:[.,]\d+)*(?:/\d+)?[{_FRACS}]?|\.\d+|[{_FRACS}])"
     r"|(?P<word>[^\W\d_]+(?:['’][^\W\d_]+)*(?:-[^\W_]+)*)"
     r"|(?P<sym>\S)"
