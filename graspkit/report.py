@@ -115,11 +115,16 @@ def lookup(data: dict[str, Any], key: str) -> Any:
 
 
 def interval(data: dict[str, Any], key: str) -> tuple[float, float] | None:
-    """The 95 % interval stored beside ``key`` (``<key>_ci95``), if the notebook wrote one."""
+    """The 95 % interval stored beside ``key``, if the notebook wrote one: ``<key>_ci95`` as
+    [lo, hi], or ``<key>_ci`` as a `graspkit.scores.Interval` dict (notebook 05)."""
     try:
         lo, hi = lookup(data, f"{key}_ci95")
     except (KeyError, TypeError, ValueError):
-        return None
+        try:
+            stored = lookup(data, f"{key}_ci")
+            lo, hi = stored["lo"], stored["hi"]
+        except (KeyError, TypeError, ValueError, IndexError):
+            return None
     return float(lo), float(hi)
 
 

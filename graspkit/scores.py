@@ -138,6 +138,9 @@ def bootstrap(values: Mapping[str, np.ndarray] | np.ndarray, *, n_boot: int = 20
     """
     single = not isinstance(values, Mapping)
     table = {"x": np.asarray(values, dtype=float)} if single else {k: np.asarray(v, float) for k, v in values.items()}
+    lengths = {k: len(v) for k, v in table.items()}
+    if len(set(lengths.values())) > 1:
+        raise ValueError(f"every metric needs one value per object, got lengths {lengths}")
     n = len(next(iter(table.values())))
     idx = _indices(n, n_boot, seed)
     q = [(1 - level) / 2 * 100, (1 + level) / 2 * 100]
@@ -156,12 +159,12 @@ def ratio_bootstrap(numerators: np.ndarray, denominators: np.ndarray, *, n_boot:
     num, den = np.asarray(numerators, float), np.asarray(denominators, float)
     if num.shape != den.shape:
         raise ValueError(f"one numerator and one denominator per object: shapes {num.shape} and {den.shape}")
-    if not den.sum() > 0:
-        raise ValueError(f"the denominators must add up to more than 0, got {den.sum()}")
+    if not (den > 0).all():  # else a resample of only such objects has no rate
+        i = int(np.flatnonzero(~(den > 0))[0])
+        raise ValueError(f"every object needs a denominator > 0 (at least one trial), object {i} has {den[i]}")
     idx = _indices(len(num), n_boot, seed)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ratios = num[idx].sum(axis=1) / den[idx].sum(axis=1)
-    lo, hi = np.nanpercentile(ratios, [(1 - level) / 2 * 100, (1 + level) / 2 * 100])
+    ratios = num[idx].sum(axis=1) / den[idx].sum(axis=1)
+    lo, hi = np.percentile(ratios, [(1 - level) / 2 * 100, (1 + level) / 2 * 100])
     return Interval(float(num.sum() / den.sum()), float(lo), float(hi))
 
 

@@ -45,3 +45,6 @@ def test_an_interval_beside_a_value_is_shown_with_it():
     assert value_cell(points, Row("07_robot_trials", "gap", "", decimals=1)) == "18.1 (13.2–23.0)"
     around_zero = {"gap": -0.3, "gap_ci95": [-2.2, 1.8]}
     assert value_cell(around_zero, Row("07_robot_trials", "gap", "", decimals=1)) == "-0.3 (-2.2 to 1.8)"
+    # notebook 05 stores its intervals as scores.Interval dicts beside the value
+    nb05 = {"cv_f_m": 0.52, "cv_f_m_ci": {"value": 0.52, "lo": 0.45, "hi": 0.6}}
+    assert value_cell(nb05, Row("05_grasp_strategy", "cv_f_m", "", percent=True)) == "52.0 % (45.0–60.0 %)"

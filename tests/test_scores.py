@@ -113,6 +113,8 @@ def test_bootstrap_intervals():
     assert (const.lo, const.value, const.hi) == (1.0, 1.0, 1.0)
     with pytest.raises(ValueError):
         bootstrap(np.array([]))
+    with pytest.raises(ValueError, match="one value per object"):  # not silently cut to the first's length
+        bootstrap({"a": np.zeros(10), "b": np.r_[np.zeros(10), np.ones(10)]})
 
 
 def test_paired_bootstrap_detects_a_real_difference():
@@ -138,8 +140,10 @@ def test_ratio_bootstrap_pools_objects_with_unequal_trials():
     assert (same.lo, same.value, same.hi) == (1.0, 1.0, 1.0)
     with pytest.raises(ValueError, match="one numerator and one denominator"):
         ratio_bootstrap(successes, trials[:5])
-    with pytest.raises(ValueError, match="add up to more than 0"):
+    with pytest.raises(ValueError, match="denominator > 0"):
         ratio_bootstrap(successes, np.zeros_like(trials))
+    with pytest.raises(ValueError, match="object 0 has 0"):  # a resample of it alone would have no rate
+        ratio_bootstrap([1, 0], [0, 1])
 
 def test_score_with_intervals_has_every_metric():
     truth = np.array([CALCULATOR, TENNIS] * 10)

@@ -18,6 +18,15 @@ def data():
     return load_kb(), load_labels()
 
 
+@pytest.fixture(scope="module")
+def held_out(data):
+    """A small grid keeps the per-fold selection quick; the notebook uses the shipped grid."""
+    from graspkit.strategy import network_grid
+
+    grid = {k: v for k, v in network_grid(seed=0, epochs=30, n_members=2).items() if k.startswith("tanh32-")}
+    return study.HeldOutStrategy(*data, k=4, seed=0, candidates=grid)
+
+
 def test_human_and_random_feasible_classes(data):
     _, labels = data
     top = study.human_top(labels)
@@ -30,16 +39,22 @@ def test_human_and_random_feasible_classes(data):
     assert len(study.paper10_ids(labels)) == 10
 
 
-def test_learned_classes_are_held_out(data):
+def test_learned_classes_are_held_out(data, held_out):
     kb, labels = data
-    st = study.HeldOutStrategy(kb, labels, k=4, seed=0)
-    assert "out-of-fold" in st.source
+    st = held_out
+    assert "out-of-fold" in st.source and all(c in st.source for c in st.chosen)
     o = "paper-calculator"
     p = st.proba(o)
     assert p.shape == (len(CLASSES),) and p.sum() == pytest.approx(1.0)
-    # the fold model that predicts an object never saw it
+    # the fold model that predicts an object was fitted, and its configuration chosen, without it
     fold = st.fold_of[o]
     assert st._model_for(o) is st.models[fold] and st.predict(o) in CLASSES
+    n = len(st.fold_of)
+    for f, (ids, model) in enumerate(zip(st.train_ids, st.models)):
+        held = {i for i, g in st.fold_of.items() if g == f}
+        assert not ids & held and len(ids) + len(held) == n and model.n_train_ == len(ids)
+    assert len(st.chosen) == 4 and set(st.chosen) <= {"tanh32-object-s0", "tanh32-object-s3", "tanh32-reliability-s0",
+                                                       "tanh32-reliability-s3"}
     unlabelled = next(i for i in kb["id"] if i not in st.fold_of)
     assert st._model_for(unlabelled) is st.all_model
     plans = study.description_plans(pd.read_csv("data/descriptions.csv"), kb, st, ["paper-water-bottle"])
@@ -89,10 +104,10 @@ def test_class_census_checks_and_runs_every_class(data):
     assert by.loc[("paper-calculator", "rp.b"), "outcome"] == run_trial(spec).outcome
 
 
-def test_description_plans_size_the_hand_like_graspkit_plan(data):
+def test_description_plans_size_the_hand_like_graspkit_plan(data, held_out):
     """Stated sizes first, the recalled object's for the rest (never the parser's guesses)."""
     kb, labels = data
-    st = study.HeldOutStrategy(kb, labels, k=4, seed=0)
+    st = held_out
     texts = pd.DataFrame({"object_id": ["paper-water-bottle"] * 2,
                           "text": ["a stainless steel water bottle, 30 cm tall", "   "]})
     plans = study.description_plans(texts, kb, st, ["paper-water-bottle"])

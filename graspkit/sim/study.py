@@ -9,15 +9,17 @@
   parsed dimensions) against the same objects planned from their true KB features.
 
 The learned class is always held out: a labelled object is predicted by the fold model of a
-grouped K-fold over labelled objects that did not see it (the shipped model's configuration);
-an unlabelled object by a model fitted on all labels. `HeldOutStrategy.source` says so, or,
-when `graspkit.strategy` is not available, that the human most-frequent class stands in.
+grouped K-fold over labelled objects that did not see it. Each fold model's configuration is
+chosen by 4-fold CV on that fold's training objects alone (`graspkit.evaluate.select` over
+`graspkit.strategy.CANDIDATES`, the procedure that chose the shipped model on all labels and
+that notebook 05 evaluates by nested CV), so neither the weights nor the configuration of the
+model that predicts an object saw its labels. An unlabelled object, which has no labels to
+leak, gets the shipped model. `HeldOutStrategy.source` says so.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict
 from typing import Any
 
 import numpy as np
@@ -57,33 +59,39 @@ def paper10_ids(labels: pd.DataFrame) -> list[str]:
 
 
 class HeldOutStrategy:
-    """Held-out learned grasp classes (module docstring). ``k`` folds, grouped by object."""
+    """Held-out learned grasp classes (module docstring). ``k`` folds, grouped by object.
 
-    def __init__(self, kb: pd.DataFrame, labels: pd.DataFrame, *, k: int = 4, seed: int = 0):
+    ``candidates``: the configurations each fold selects from (default
+    `graspkit.strategy.network_grid()`, the shipped model's grid); ``chosen`` holds each fold's
+    pick and ``train_ids`` the objects its model was fitted on. A missing or stale shipped model
+    raises `ModelError` (run ``python -m graspkit.strategy train``).
+    """
+
+    def __init__(self, kb: pd.DataFrame, labels: pd.DataFrame, *, k: int = 4, seed: int = 0,
+                 candidates: Mapping[str, Any] | None = None):
+        from ..evaluate import select
+        from ..strategy import default_model, network_grid
+        from ..strategy.dataset import training_set
+
         self.kb = kb.set_index("id")
         self.labelled = list(labels["object_id"])
         self.human = human_top(labels)
-        try:
-            from ..strategy import GraspStrategyNet, default_model
-            from ..strategy.dataset import training_set
-
-            config = asdict(default_model().config)
-        except Exception as exc:  # the strategy stage is missing or its model is stale
-            self.models, self.fold_of, self.all_model = [], {}, None
-            self.source = f"human most-frequent class (graspkit.strategy unavailable: {exc})"
-            return
-        config["hidden"] = tuple(config["hidden"])
+        self.all_model = default_model()  # first: a stale model stops here, before any fitting
+        grid = network_grid(seed=0) if candidates is None else dict(candidates)
         data = training_set(kb, labels)
         order = np.random.default_rng(seed).permutation(len(data.ids))
         folds = np.array_split(order, k)
         self.fold_of = {data.ids[i]: f for f, idx in enumerate(folds) for i in idx}
-        self.models = []
+        self.models, self.chosen, self.train_ids = [], [], []
         for idx in folds:
-            train = np.setdiff1d(np.arange(len(data.ids)), idx)
-            self.models.append(GraspStrategyNet(**config).fit(data.encoded[train], data.counts[train]))
-        self.all_model = GraspStrategyNet(**config).fit(data.encoded, data.counts)
-        self.source = (f"graspkit.strategy network ({config['hidden']} hidden, {config['n_members']} members), "
-                       f"{k}-fold out-of-fold for labelled objects, all-label fit for the others")
+            train = data.subset(np.setdiff1d(np.arange(len(data.ids)), idx))
+            best = next(iter(grid)) if len(grid) == 1 else select(grid, train, k=4, seed=seed + 1).best
+            self.chosen.append(best)
+            self.train_ids.append(frozenset(train.ids))
+            self.models.append(grid[best]().fit(train.encoded, train.counts))
+        self.source = (f"graspkit.strategy network, {k}-fold out-of-fold for labelled objects, each fold's "
+                       f"configuration chosen by CV on its training objects ({', '.join(self.chosen)}); "
+                       f"the shipped model for the others")
 
     def _model_for(self, object_id: str):
         if object_id in self.fold_of:
@@ -95,54 +103,39 @@ class HeldOutStrategy:
         see ``object_id``."""
         feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
         row = {f: feats.get(f) for f in FEATURES}
-        if self.all_model is None:
-            out = np.zeros(len(CLASSES))
-            top = self.human.get(object_id)
-            if top is not None:
-                out[CLASSES.index(top)] = 1.0
-            return out
         return self._model_for(object_id).predict_proba([row])[0]
 
-    def predict(self, object_id: str, features: Mapping[str, Any] | None = None) -> str | None:
-        p = self.proba(object_id, features)
-        return CLASSES[int(np.argmax(p))] if p.sum() > 0 else None
+    def predict(self, object_id: str, features: Mapping[str, Any] | None = None) -> str:
+        """The paper's rule: the most probable class."""
+        return CLASSES[int(np.argmax(self.proba(object_id, features)))]
 
-    def predict_deployable(self, object_id: str, features: Mapping[str, Any] | None = None) -> str | None:
+    def predict_deployable(self, object_id: str, features: Mapping[str, Any] | None = None) -> str:
         """What ``graspkit plan`` executes: the most probable class whose closure the hand can
         size to the object (`graspkit.hand.first_deployable`), else the argmax."""
         from ..hand import first_deployable
 
-        p = self.proba(object_id, features)
-        if not p.sum() > 0:
-            return None
         feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
-        order = by_probability(p)
+        order = by_probability(self.proba(object_id, features))
         chosen, _, _ = first_deployable(order, tuple(float(feats[d]) for d in ("a_cm", "b_cm", "c_cm")))
         return chosen or order[0]
 
-    def predict_planned(self, object_id: str, features: Mapping[str, Any] | None = None) -> str | None:
+    def predict_planned(self, object_id: str, features: Mapping[str, Any] | None = None) -> str:
         """What ``graspkit plan --simulate`` executes: the most probable class the trial planner
         predicts to hold (`graspkit.sim.feasibility.first_feasible`), else `predict_deployable`."""
         from .feasibility import first_feasible
 
-        p = self.proba(object_id, features)
-        if not p.sum() > 0:
-            return None
         feats = dict(self.kb.loc[object_id]) if features is None else dict(features)
-        chosen, _ = first_feasible(by_probability(p), feats)
+        chosen, _ = first_feasible(by_probability(self.proba(object_id, features)), feats)
         return chosen or self.predict_deployable(object_id, features)
 
 
-def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_jobs: int = 1) -> dict[str, str | None]:
+def planned_classes(strategy: HeldOutStrategy, object_ids: Sequence[str], *, n_jobs: int = 1) -> dict[str, str]:
     """`HeldOutStrategy.predict_planned` for many objects, the planner checks run with joblib."""
     from joblib import Parallel, delayed
 
     from .feasibility import first_feasible
 
-    jobs = []
-    for oid in object_ids:
-        p = strategy.proba(oid)
-        jobs.append((oid, by_probability(p) if p.sum() > 0 else []))
+    jobs = [(oid, by_probability(strategy.proba(oid))) for oid in object_ids]
     found = Parallel(n_jobs=n_jobs)(delayed(first_feasible)(order, dict(strategy.kb.loc[oid])) for oid, order in jobs)
     return {oid: chosen or strategy.predict_deployable(oid) for (oid, _), (chosen, _) in zip(jobs, found)}
 

@@ -7,7 +7,7 @@ proportions rather than on absolute differences. So the numeric features enter a
     ln a, ln b, ln c, ln m,  ln(b/a), ln(c/b)  (proportions: thin, long, compact),
     ln(m / (a b c))                               (apparent density in g/cm^3: hollow or solid)
 
-followed by the 24 one-hot columns unchanged. Every column is then standardized with the
+followed by the 22 one-hot columns unchanged. Every column is then standardized with the
 training mean and standard deviation, which are fitted once and stored with the model.
 
 A missing numeric feature (NaN in the encoding) takes the training median of its log; a
@@ -100,7 +100,7 @@ class FeatureTransform:
     """Fitted numeric transform: log features, imputation values and standardization.
 
     ln_median: training medians of ln a, ln b, ln c, ln m (imputation of missing numerics).
-    cat_mean: training frequencies of the 24 one-hot columns (imputation of missing categories).
+    cat_mean: training frequencies of the 22 one-hot columns (imputation of missing categories).
     mean, std: standardization of the N_INPUTS columns.
     """
 
