@@ -34,6 +34,8 @@ def test_eligibility_reasons():
     assert "thinner" in eligibility({**ok, "c_cm": 0.05})
     assert "longer" in eligibility({**ok, "a_cm": 120})
     assert "heavier" in eligibility({**ok, "mass_g": 5000})
+    # NaN compares False with every limit: an unknown size or mass must not pass as eligible
+    assert eligibility({**ok, "b_cm": float("nan"), "mass_g": None}) == "b_cm, mass_g not known"
 
 
 def test_sweep_over_a_small_kb():

@@ -55,6 +55,7 @@ def test_friction_table_is_documented_and_bounded():
 @pytest.mark.parametrize("bad", [
     feats(0.0, 2.0, 1.0), feats(1000.0, 2.0, 1.0), feats(math.nan, 2.0, 1.0), feats("big", 2.0, 1.0),
     feats(5.0, 2.0, 1.0, mass_g=0.0), feats(5.0, 2.0, 1.0, mass_g=-3),
+    feats(5.0, 2.0, 1.0, mass_g=True), feats(True, 2.0, 1.0),  # float(True) would be 1
 ])
 def test_impossible_objects_raise_a_clear_error(bad):
     with pytest.raises(InvalidObjectError, match="cm|g|number") as err:

@@ -3,6 +3,7 @@ really rises with the hand, results are deterministic for a seed, and every fail
 recorded outcome with its reason."""
 
 import numpy as np
+import pybullet as p
 import pytest
 
 from graspkit.sim import FAILURE_REASONS, PHASES, TrialParams, TrialSpec, run_trial
@@ -125,6 +126,15 @@ def test_the_observers_own_error_reaches_the_caller():
 
     with pytest.raises(KeyError, match="no camera"):
         run_trial(block(), observer=broken_camera)
+
+
+def test_an_object_pushed_off_the_table_is_a_drop_not_a_physics_failure():
+    def shove(event, client, hand, obj):  # as if a finger had rolled it over the edge
+        if event == "close":
+            p.resetBasePositionAndOrientation(obj, [0.0, 1.2, 0.05], [0, 0, 0, 1], physicsClientId=client)
+
+    out = run_trial(block(), observer=shove)
+    assert out.outcome == "drop" and "fell off the table in phase close" in out.detail
 
 
 def test_numpy_whole_numbers_are_periods():

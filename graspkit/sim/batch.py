@@ -9,6 +9,7 @@ deterministic, equal a serial run's.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -52,6 +53,9 @@ def eligibility(row: Mapping[str, Any]) -> str:
     `MIN_THICKNESS_CM` thick (c), at most `MAX_LENGTH_CM` long (a) and `MAX_MASS_G` heavy."""
     if row.get("rigidity") != "rigid":
         return f"not rigid ({row.get('rigidity')})"
+    missing = [k for k in ("a_cm", "b_cm", "c_cm", "mass_g") if not _is_number(row.get(k))]
+    if missing:  # every comparison below is False for NaN, which would pass the row
+        return f"{', '.join(missing)} not known"
     if float(row["b_cm"]) > MAX_WIDTH_CM:
         return f"b = {float(row['b_cm']):g} cm is wider than {MAX_WIDTH_CM:g} cm"
     if float(row["c_cm"]) < MIN_THICKNESS_CM:
@@ -61,6 +65,13 @@ def eligibility(row: Mapping[str, Any]) -> str:
     if float(row["mass_g"]) > MAX_MASS_G:
         return f"{float(row['mass_g']):g} g is heavier than {MAX_MASS_G:g} g"
     return ""
+
+
+def _is_number(value: Any) -> bool:
+    try:
+        return not isinstance(value, bool) and math.isfinite(float(value))
+    except (TypeError, ValueError):
+        return False
 
 
 def eligible_objects(kb: pd.DataFrame) -> pd.DataFrame:

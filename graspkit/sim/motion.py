@@ -135,7 +135,8 @@ class TrialRun:
             raise TrialFailure("physics_instability", f"velocity blow-up in phase {PHASES[self.phase]} "
                            f"(object {np.linalg.norm(lin):.1f} m/s, hand {np.linalg.norm(hlin):.1f} m/s)")
         if abs(pos[0]) > SCENE_HALF_WIDTH_M or abs(pos[1]) > SCENE_HALF_WIDTH_M or not -0.5 < pos[2] < 2.0:
-            raise TrialFailure("physics_instability", f"object left the scene in phase {PHASES[self.phase]}")
+            # at a plausible speed (checked above) it was pushed or rolled off the table, or fell
+            raise TrialFailure("drop", f"the object fell off the table in phase {PHASES[self.phase]}")
         self.obj_pos, self.obj_orn = np.array(pos), np.array(orn)
 
     def step(self, n: int, on_sense=None) -> None:

@@ -25,6 +25,15 @@ given lateral friction 1.0 and the object carries the pair coefficient. Spinning
 friction follow Bullet's combination rule (object coefficient x other body's lateral
 friction) and model a contact patch: spinning = mu x 3 mm (torsional friction of a ~6 mm pad
 patch), rolling = 0.2 mm (a rigid object rolling on a firm surface).
+
+Known engine artifact: a rod (a cylinder lying on its side) that a finger sets rolling speeds
+up instead of slowing down, sinking a few millimetres into the table as it goes (Bullet's
+contact points on a rolling cylinder; it happens with zero spinning and rolling friction too,
+and with a polygonal prism in place of the cylinder). In notebook 07's class census (seed 0,
+in a development run) 16 of the 297 rod trials ended with the rod rolled off the table,
+recorded as a ``drop``. A table rolling resistance large enough to stop most of it (2 mm,
+unphysically high: 5 of 297) changed which of those trials failed but not how many held (43
+either way), so the physics is left as it is.
 """
 
 from __future__ import annotations
@@ -136,6 +145,8 @@ def primitive_for(dims_cm: tuple[float, float, float], shape: str | None, name: 
 
 
 def _check(name: str, value: Any, low: float, high: float, unit: str) -> float:
+    if isinstance(value, bool):  # float(True) is 1.0: a flag is not a size or a mass
+        raise InvalidObjectError(f"{name} must be a number, got {value!r}")
     try:
         x = float(value)
     except (TypeError, ValueError):

@@ -15,7 +15,12 @@ finger moves along the planned path until one of its links touches (`ClosureSamp
 predicts where each finger meets the object and with what contact normal. `plan_grasp` keeps
 the best combination, comparing in order:
 
-1. the pre-shaped hand (see below) clears the object by `PRESHAPE_GAP_M`;
+1. a pre-shaped hand (alpha > 0, see below) clears the object by `PRESHAPE_GAP_M`. The open
+   hand (alpha 0) passes unchecked: a power grasp's palm sits `PALM_GAP_M` off the object by
+   design, and a class's open pose may already touch the object it wraps. Requiring the open
+   hand not to overlap the object (measured on notebook 07's class census) would flag 507 of
+   its 1962 plans, 89 of which held, and leave the check's precision unchanged (89 % of the
+   plans passing every criterion held either way), so it is not a criterion;
 2. the object's closure axis is level (one virtual finger cannot be under it);
 3. the grasp is predicted to hold: the thumb and an opposing finger touch the object, with
    their distal pads and contact normals within the friction cone of the closure axis, and no
@@ -268,6 +273,7 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
     for pre in PRESHAPE_ALPHAS:
         a_pre = int(np.searchsorted(samples.alphas, pre - 1e-9))
         for i, (centre, rot_oh, cont) in enumerate(placements):
+            # the open hand (alpha 0) is not checked: see criterion 1
             clear = pre == 0.0 or (cont.first > a_pre and min_gap(obj, samples, centre, rot_oh, a_pre) >= PRESHAPE_GAP_M)
             moving = np.arange(len(samples.alphas))[:, None]
             mask = (moving >= a_pre) & (moving <= cont.stop[None, :])  # each point up to its finger's contact

@@ -20,7 +20,10 @@ Physical parameters (all SI unless the name says otherwise):
 - table: a static 0.8 x 0.8 x 0.04 m slab, lateral friction 1.0 (Bullet multiplies
   coefficients, so the object-table pair gets the object's coefficient);
 - object: a primitive from `graspkit.sim.objects` with its KB mass; pybullet computes a
-  uniform-density inertia from the shape and mass; restitution 0.
+  uniform-density inertia from the shape and mass, exact for boxes, spheres and disks; a rod
+  (its cylinder turned onto the x axis by a collision-frame rotation, which pybullet treats as a
+  compound shape) gets its bounding box's: its moment about its own axis is 4/3 of a solid
+  cylinder's and the transverse ones up to 11 % larger (the shortest rods); restitution 0.
 """
 
 from __future__ import annotations

@@ -28,7 +28,8 @@ bit-identical results):
 4. squeeze: stopped fingers press on (`TrialParams.squeeze_alpha`), their actuators stalling at
    their force limit; ``no_contact`` if the hand does not touch the object at all;
 5. lift >= 10 cm and 6. hold 2 s: ``drop`` if the object leaves the hand, ``slip`` if it stays
-   but moves more than `slip_limit_m` in the hand or rises less than `min_lift_m`;
+   but moves more than `slip_limit_m` in the hand or rises less than `min_lift_m`; an object
+   pushed or rolled off the table in any phase is a ``drop`` too;
 7. place and 8. release: the object is set down and the fingers open.
 
 A planning error is ``ik_failed``, an unsimulable object ``invalid_object``, non-finite or
