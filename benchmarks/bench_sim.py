@@ -11,7 +11,12 @@ trial's cost depends on how many contacts its grasp makes. Reported: simulated s
 wall-clock second of the whole `run_trial` call (planning with the hand's IK, scene set-up, the physics, the trace), and
 its peer in the same process: the bare pybullet stepping of the same world (the AR10 and the
 object, same engine settings, same number of steps) with no trial logic, i.e. the most a trial
-could get at these settings. Their ratio is the trial machinery's overhead.
+could get at these settings. Their ratio is the trial machinery's overhead. Then the same
+trial with fewer solver iterations (``--floor-iterations``, default 50, 20, 5): the
+constraint solver's share of a trial's wall time, and the ratio the rest of the trial (Python,
+collision detection, the articulated-body dynamics) leaves even when the solver costs next to
+nothing. The outcomes are printed because fewer iterations are not converged physics (see
+`graspkit.sim.scene`): these runs bound the speed, they are not a setting to use.
 
 Sweep: one trial per KB object that fits the hand (`graspkit.sim.batch.eligible_objects`), the
 learned grasp class of notebook 07 (`study.HeldOutStrategy`), with joblib on ``--jobs`` workers.
@@ -52,12 +57,32 @@ def bare_stepping(spec: TrialSpec, n_steps: int, physics: PhysicsParams) -> floa
         return time.perf_counter() - t0
 
 
+def solver_floor(spec: TrialSpec, physics: PhysicsParams, iterations: list[int], repeats: int,
+                 wall_s: float) -> None:
+    """The same trial with fewer solver iterations: how much of its wall time the solver takes."""
+    print("  the same trial with fewer solver iterations (not converged physics; the outcome is shown):")
+    fewest = None
+    for n in sorted(set(iterations), reverse=True):
+        fewer = PhysicsParams(**{**physics.__dict__, "solver_iterations": n})
+        outs = [run_trial(spec, fewer) for _ in range(repeats)]
+        w = float(np.median([o.wall_time_s for o in outs]))
+        print(f"    {n:3d} iterations: {outs[0].outcome:10s} median {w:.3f} s -> {outs[0].sim_time_s / w:5.1f}x "
+              f"({wall_s / w:.2f}x as fast as with {physics.solver_iterations})")
+        fewest = (n, w, outs[0].sim_time_s)
+    n, w, sim_s = fewest
+    print(f"  {physics.solver_iterations} -> {n} iterations saves {1 - w / wall_s:.0%} of the trial's wall time; the rest "
+          f"of the trial alone runs at about {sim_s / w:.1f}x real time, so {TARGET_REALTIME:g}x needs a solver "
+          f"that costs next to nothing")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-sweep", action="store_true")
     ap.add_argument("--solver-iterations", type=int, default=PhysicsParams().solver_iterations)
+    ap.add_argument("--floor-iterations", type=int, nargs="*", default=[50, 20, 5],
+                    help="also run the trial with these solver iterations (none: skip)")
     args = ap.parse_args(argv)
     print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
 
@@ -77,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
           f"(target >= {TARGET_REALTIME:g}x: {'met' if rt_trial >= TARGET_REALTIME else 'NOT met'})")
     print(f"  bare stepping    median {np.median(bare):.3f} s  -> {rt_bare:5.1f}x real time (peer)")
     print(f"  trial / bare wall-time ratio {np.median(wall) / np.median(bare):.2f}")
+    if args.floor_iterations:
+        solver_floor(spec, physics, args.floor_iterations, args.repeats, float(np.median(wall)))
 
     # one object's trial is one contact configuration: the spread over the paper's 10 objects
     kb, labels = load_kb(), load_labels()
