@@ -265,6 +265,10 @@ def test_the_capacity_is_the_mass_next_to_the_capacity_word(text):
     ("a foot pump, 30 long", (None, None, None, None), "foot pump"),  # "foot" lends no unit either
     # a unit before a dimension word, a preposition or a separator is still a measure
     ("a ruler, a foot long", (30.48, None, None, None), "ruler"),
+    # and so before a noun outside the compounds that name a thing (lexicon.UNIT_COMPOUNDS)
+    ("a meter stick", (100.0, None, None, None), "stick"),
+    ("a kilo bag of rice", (None, None, None, 1000.0), "bag of rice"),
+    ("an inch cube", (2.54, 2.54, 2.54, None), "cube"),
     ("a bag of flour, a pound", (None, None, None, 453.59237), "bag of flour"),
     ("a plate a foot across", (30.48, 30.48, None, None), "plate"),
     ("a tile, a foot square", (30.48, 30.48, None, None), "tile"),
@@ -281,17 +285,31 @@ def test_a_measure_on_a_chunking_window_boundary_is_read(filler):
     assert a == 15.0 and r.warnings == ()
 
 
+def test_a_window_of_measure_words_grows_rather_than_split_a_measure():
+    # 197 adjectives leave no cut before the triple in the window: it ends after it instead
+    r, dims = stated("a mug " + "nice " * 197 + "15 x 8 x 2 cm")
+    assert dims[:3] == (15.0, 8.0, 2.0)
+
+
 @pytest.mark.parametrize("text, dims", [
     ("12-10 cm long", (11.0, None, None, None)),  # a range written high to low is still a range
     ("between 12 and 10 cm long", (11.0, None, None, None)),
-    ("weighs 1 000 g", (None, None, None, 1000.0)),  # a space between groups of three digits
-    ("weighs 12 345.5 g", (None, None, None, 12345.5)),
     ("15 cm - 10 cm", (15.0, 10.0, None, None)),  # two measures, each with its unit, stay two
+    # but not between numbers far apart, or offered as alternatives
+    ("Model 300 - 25 cm tall", (25.0, None, None, None)),
+    ("size 10 or 8 cm", (8.0, None, None, None)),
+    ("a 24 or 12 inch ruler", (30.48, None, None, None)),
 ])
-def test_descending_ranges_and_digit_groups(text, dims):
+def test_descending_ranges(text, dims):
     r, got = stated(text)
     assert got == tuple(None if v is None else pytest.approx(v) for v in dims)
     assert not any("implausible" in w for w in r.warnings)
+
+
+def test_a_count_before_a_number_is_not_a_digit_group():
+    # "1 000 g" cannot be told from "2 250 g" (two bars of 250 g) without context: not merged
+    assert stated("a pack of 2 250 g bars")[1][3] == 250.0
+    assert stated("3 125 mm")[1][0] == 12.5
 
 
 def test_a_size_without_a_unit_is_warned_once_with_the_whole_triple():

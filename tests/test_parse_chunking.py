@@ -101,7 +101,7 @@ _MEASURE_TAGS = ["CD", "NNU", "NNM", "NNV", "XBY", "JJD", "NND", "IN", "DT", "EQ
 
 
 @settings(max_examples=150, deadline=None)
-@given(st.lists(st.tuples(st.lists(st.sampled_from(_MEASURE_TAGS), max_size=4),
+@given(st.lists(st.tuples(st.lists(st.sampled_from(_MEASURE_TAGS), max_size=14),  # longer than a window too
                           st.sampled_from(["NN", ",", "VBZ"])), max_size=30))
 def test_windows_never_split_a_chunk(runs):
     """Windows are cut next to a tag no rule names, so chunking by windows is chunking it all at once."""

@@ -185,6 +185,7 @@ def test_nylon_is_fabric_in_textile_objects(text, material):
     ("a paper clip", None),  # the exclusion holds for the "...paper" words too
     ("a box of paper clips", None),
     ("a sheet of wallpaper", "paper"),
+    ("a knife not only made of steel but also sharp", "metal"),  # "not only" affirms
 ])
 def test_negations_and_false_materials(text, material):
     assert q(text).material == material

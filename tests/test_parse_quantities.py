@@ -70,29 +70,24 @@ def test_a_folded_fraction_tail_keeps_the_dimension_word():
     assert out == [("CD", 1.5), ("NNU", None), ("JJD", None)]
 
 
-@pytest.mark.parametrize("text, value", [
-    ("12-10 cm", 11.0), ("12 to 10 cm", 11.0), ("between 12 and 10 cm", 11.0), ("1 000 g", 1000.0),
-    ("12 345.5 g", 12345.5),
-])
-def test_descending_ranges_and_digit_groups(text, value):
+@pytest.mark.parametrize("text, value", [("12-10 cm", 11.0), ("12 to 10 cm", 11.0), ("between 12 and 10 cm", 11.0)])
+def test_descending_ranges(text, value):
     cds = [v for _, tag, v in tagged(text) if tag == "CD"]
     assert cds == [pytest.approx(value)]
 
 
-@pytest.mark.parametrize("text, cds", [
-    ("1 00 g", [1.0, 0.0]), ("1  000 g", [1.0, 0.0]), ("1,000 000 g", [1000.0, 0.0]),  # no groups of three
-    ("2 x 100 g", [2.0, 100.0]),
-])
-def test_digit_groups_need_three_digits_one_space_apart(text, cds):
+@pytest.mark.parametrize("text, cds", [("300 - 25 cm", [300.0, 25.0]), ("10 or 8 cm", [10.0, 8.0]),
+                                       ("2 250 g", [2.0, 250.0]), ("2 x 100 g", [2.0, 100.0])])
+def test_numbers_far_apart_or_alternatives_stay_two(text, cds):
     assert [v for _, tag, v in tagged(text) if tag == "CD"] == cds
 
 
-@pytest.mark.parametrize("text", ["a foot pump", "a gram scale", "a pound cake", "the inch marks"])
+@pytest.mark.parametrize("text", ["a foot pump", "a gram scale", "a pound cake", "foot pumps"])
 def test_a_unit_word_before_its_noun_is_no_unit(text):
     assert [tag for _, tag, _ in tagged(text) if tag in ("CD", "NNU", "NNM")] == []
 
 
 @pytest.mark.parametrize("text", ["a foot long", "a pound of flour", "an inch diameter", "a foot x 6 inches",
-                                  "a kilo", "100 square cm box", "15 cm box"])
+                                  "a kilo", "100 square cm box", "15 cm box", "a kilo bag", "a meter stick"])
 def test_a_unit_word_before_a_measure_word_stays_a_unit(text):
     assert any(tag in ("NNU", "NNM", "NNV") for _, tag, _ in tagged(text))

@@ -247,10 +247,13 @@ def _window_end(tags: list[str], k: int) -> int:
     if end == len(tags):
         return end
     named = _quant_tags()
-    for cut in range(end, k + MAX_CHUNK_TOKENS // 2, -1):
-        if tags[cut - 1] not in named or tags[cut] not in named:
-            return cut
-    return end  # half a window of measure tags: pathological input, cut anywhere
+
+    def free(cut: int) -> bool:
+        return tags[cut - 1] not in named or tags[cut] not in named
+
+    # the latest cut in the window, else the first after it (a longer window, never a split)
+    return next((c for c in range(end, k, -1) if free(c)), None) or next(
+        (c for c in range(end + 1, len(tags)) if free(c)), len(tags))
 
 
 @lru_cache(maxsize=1)

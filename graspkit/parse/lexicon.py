@@ -195,6 +195,13 @@ beam switch light weight
 """.split())
 
 #: a mass after these words is what the object carries, not what it weighs
+#: (unit word, noun) compounds that name a thing, not a measure: "a foot pump", "a pound cake"
+UNIT_COMPOUNDS = frozenset({
+    ("foot", "pump"), ("foot", "pedal"), ("foot", "rest"), ("foot", "stool"), ("foot", "bath"),
+    ("foot", "switch"), ("foot", "massager"), ("foot", "file"), ("foot", "brush"), ("foot", "cream"),
+    ("pound", "cake"), ("pound", "sign"), ("gram", "scale"), ("inch", "worm"), ("meter", "reader"),
+    ("metre", "reader"), ("yard", "sale"), ("yard", "stick"), ("ton", "bag"),
+})
 CAPACITY_WORDS = frozenset("capacity holds hold holding supports support load max maximum rated up carries".split())
 WEIGHT_WORDS = frozenset("weigh weighs weighed weighing weight mass heavy".split())
 

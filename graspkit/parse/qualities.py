@@ -103,10 +103,12 @@ def _negated(tokens: list[Token], i: int) -> bool:
 
 
 def _is_negation(tokens: list[Token], k: int) -> bool:
-    # "No. 2", "No 10 envelope": before a number "no" is the number sign
+    # "No. 2", "No 10 envelope": before a number "no" is the number sign; "not only made of
+    # steel but also..." affirms
     tok = tokens[k]
-    number_sign = tok.lower == "no" and k + 1 < len(tokens) and tokens[k + 1].tag == "CD"
-    return tok.lower in NEGATIONS and not number_sign
+    nxt = tokens[k + 1] if k + 1 < len(tokens) else None
+    number_sign = tok.lower == "no" and nxt is not None and nxt.tag == "CD"
+    return tok.lower in NEGATIONS and not number_sign and not (nxt is not None and nxt.lower in ("only", "just"))
 
 
 def _negated_intro(tokens: list[Token], intro_at: int, i: int) -> bool:

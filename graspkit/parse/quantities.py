@@ -10,16 +10,12 @@ NNU length unit, NNM mass unit, NNV other measure (ml, fl oz, cm², mAh), XBY th
 from __future__ import annotations
 
 import math
-import re
 
-from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, unit_factor
+from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, UNIT_COMPOUNDS, unit_factor
 from .numbers import is_fraction_token, midpoint, number_value, read_number
 from .tagging import Token
 from .words import FACTS, IS_MEASURE_WORD, MAY_START_NUMBER
 
-#: "1 000 g", "12 345.5 g": the first group and the others of a number written with spaces
-_GROUP_HEAD = re.compile(r"\d{1,3}")
-_GROUP = re.compile(r"\d{3}(?:\.\d+)?")
 _RANGE_WORDS = frozenset("- – — to or".split())
 _SEPARATORS = frozenset("x × * by".split())
 _FRACTION_PARTS = frozenset("half quarter quarters third thirds fifth fifths eighth eighths tenth tenths".split())
@@ -39,15 +35,14 @@ def _is_fraction_phrase(tok: Token) -> bool:
 
 
 def _modifies_noun(toks: list[Token], k: int) -> bool:
-    """A unit word toks[k] that is part of a name: after no number, before a noun it modifies ("a
-    foot pump", "a gram scale", "a pound cake"; but "a foot long", "a pound of", "an inch
-    diameter", "100 square cm box" are measures)."""
+    """A unit word toks[k] that is part of a name after no number: "a foot pump", "a pound cake"
+    (`UNIT_COMPOUNDS`). A closed list, since the words alone cannot tell these from measures
+    before a noun: "a kilo bag of rice", "a meter stick", "an inch cube"."""
     prev = toks[k - 1] if k else None
     nxt = toks[k + 1] if k + 1 < len(toks) else None
-    if nxt is None or not nxt.tag.startswith("NN") or prev is not None and (
-            prev.tag == "CD" or prev.lower in _MEASURE_PREFIXES):
+    if nxt is None or prev is not None and prev.tag == "CD":
         return False
-    return not IS_MEASURE_WORD[nxt.lower] and nxt.lower not in _MEASURE_WORDS and nxt.lemma not in DIM_NOUN
+    return (toks[k].lower, nxt.lemma) in UNIT_COMPOUNDS or (toks[k].lower, nxt.lower) in UNIT_COMPOUNDS
 
 
 def _unit_of(tok: Token, prev: Token | None, nxt: Token | None) -> tuple[str, float] | None:
@@ -78,19 +73,6 @@ def _number_token(toks: list[Token], i: int, j: int, value: float) -> Token:
     return Token(text, lower, toks[i].start, toks[j - 1].end, FACTS[text], tag="CD", lemma=lower, value=value)
 
 
-def _digit_groups(toks: list[Token], i: int) -> int:
-    """End of "1 000" or "12 345.5" starting at toks[i] (digits grouped by threes, one space
-    apart), or i when toks[i] starts no such number."""
-    if not _GROUP_HEAD.fullmatch(toks[i].text):
-        return i
-    j = i + 1
-    while j < len(toks) and toks[j].start == toks[j - 1].end + 1 and _GROUP.fullmatch(toks[j].text):
-        j += 1
-        if "." in toks[j - 1].text:  # a decimal part ends the number
-            break
-    return j if j > i + 1 else i
-
-
 def merge_numbers(toks: list[Token]) -> list[Token]:
     """Collapse number phrases into one CD token: "fifteen and half" -> CD(15.5), "an inch" -> CD(1) inch."""
     words = [t.lower for t in toks]
@@ -99,12 +81,6 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
     while i < n:
         w = words[i]
         facts = toks[i].facts
-        if w[:1].isdigit() and i + 1 < n and toks[i + 1].start == toks[i].end + 1:
-            j = _digit_groups(toks, i)
-            if j > i:  # "1 000 g" is 1000 g, not 1 and an implausible "000 g"
-                out.append(_number_token(toks, i, j, float("".join(words[i:j]))))
-                i = j
-                continue
         if facts.may_start_number if facts.lower == w else MAY_START_NUMBER[w]:
             if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") \
                     and unit_factor(toks[i + 1].text) and not _modifies_noun(toks, i + 1):
@@ -197,7 +173,10 @@ def merge_ranges(toks: list[Token]) -> list[Token]:
                     pass  # "15 cm or 6 inches": a conversion, the first value stands
                 elif toks[j].lower == "-" and is_fraction_token(second.text) and 0 < v2 < 1 and unit_tok is None:
                     tok.value = tok.value + v2  # 1-1/2
-                elif v2 > tok.value >= 0 or (unit_tok is None and tok.value >= v2 >= 0):
+                elif v2 > tok.value >= 0 or (unit_tok is None and toks[j].lower != "or"
+                                             and tok.value >= v2 >= tok.value / 2):
+                    # high to low ("12-10 cm") only between comparable values: "Model 300 - 25 cm"
+                    # and "size 10 or 8 cm" are a number and a measure
                     tok.value = midpoint(tok.value, v2)
                 else:
                     out.append(tok)
