@@ -20,11 +20,25 @@ def data():
 
 @pytest.fixture(scope="module")
 def held_out(data):
-    """A small grid keeps the per-fold selection quick; the notebook uses the shipped grid."""
+    """A small grid keeps the per-fold selection quick; the notebook uses the shipped grid. The
+    objects every configuration choice saw are recorded in ``selected_on``."""
+    import graspkit.evaluate
     from graspkit.strategy import network_grid
 
     grid = {k: v for k, v in network_grid(seed=0, epochs=30, n_members=2).items() if k.startswith("tanh32-")}
-    return study.HeldOutStrategy(*data, k=4, seed=0, candidates=grid)
+    seen, real_select = [], graspkit.evaluate.select
+
+    def spy(candidates, data_, **kw):
+        seen.append(frozenset(data_.ids))
+        return real_select(candidates, data_, **kw)
+
+    graspkit.evaluate.select = spy
+    try:
+        st = study.HeldOutStrategy(*data, k=4, seed=0, candidates=grid)
+    finally:
+        graspkit.evaluate.select = real_select
+    st.selected_on = seen
+    return st
 
 
 def test_human_and_random_feasible_classes(data):
@@ -53,6 +67,7 @@ def test_learned_classes_are_held_out(data, held_out):
     for f, (ids, model) in enumerate(zip(st.train_ids, st.models)):
         held = {i for i, g in st.fold_of.items() if g == f}
         assert not ids & held and len(ids) + len(held) == n and model.n_train_ == len(ids)
+        assert st.selected_on[f] == ids  # the configuration was chosen on the fold's training objects
     assert len(st.chosen) == 4 and set(st.chosen) <= {"tanh32-object-s0", "tanh32-object-s3", "tanh32-reliability-s0",
                                                        "tanh32-reliability-s3"}
     unlabelled = next(i for i in kb["id"] if i not in st.fold_of)

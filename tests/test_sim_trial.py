@@ -137,6 +137,15 @@ def test_an_object_pushed_off_the_table_is_a_drop_not_a_physics_failure():
     assert out.outcome == "drop" and "fell off the table in phase close" in out.detail
 
 
+def test_an_object_through_the_table_is_a_physics_failure():
+    def sink(event, client, hand, obj):  # below the top, inside the table's edges
+        if event == "close":
+            p.resetBasePositionAndOrientation(obj, [0.0, 0.0, -0.6], [0, 0, 0, 1], physicsClientId=client)
+
+    out = run_trial(block(), observer=sink)
+    assert out.outcome == "physics_instability" and "through the table" in out.detail
+
+
 def test_numpy_whole_numbers_are_periods():
     assert TrialParams(sensor_period_steps=np.int64(4)).sensor_period_steps == 4
 

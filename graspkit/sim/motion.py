@@ -9,7 +9,7 @@ import pybullet as p
 from .hands import Closure, LoadedHand, SimHand
 from .planning import base_frame
 from .records import PHASES, Trace, TrialSpec
-from .scene import Scene
+from .scene import TABLE_HALF_EXTENTS_M, Scene
 
 
 class TrialFailure(Exception):
@@ -135,6 +135,10 @@ class TrialRun:
             raise TrialFailure("physics_instability", f"velocity blow-up in phase {PHASES[self.phase]} "
                            f"(object {np.linalg.norm(lin):.1f} m/s, hand {np.linalg.norm(hlin):.1f} m/s)")
         if abs(pos[0]) > SCENE_HALF_WIDTH_M or abs(pos[1]) > SCENE_HALF_WIDTH_M or not -0.5 < pos[2] < 2.0:
+            hx, hy, _ = TABLE_HALF_EXTENTS_M
+            if pos[2] < 0 and abs(pos[0]) < hx and abs(pos[1]) < hy:  # below the top, inside its edges
+                raise TrialFailure("physics_instability", f"the object passed through the table in phase "
+                                   f"{PHASES[self.phase]}")
             # at a plausible speed (checked above) it was pushed or rolled off the table, or fell
             raise TrialFailure("drop", f"the object fell off the table in phase {PHASES[self.phase]}")
         self.obj_pos, self.obj_orn = np.array(pos), np.array(orn)

@@ -12,8 +12,9 @@ The learned class is always held out: a labelled object is predicted by the fold
 grouped K-fold over labelled objects that did not see it. Each fold model's configuration is
 chosen by 4-fold CV on that fold's training objects alone (`graspkit.evaluate.select` over
 `graspkit.strategy.CANDIDATES`, the procedure that chose the shipped model on all labels and
-that notebook 05 evaluates by nested CV), so neither the weights nor the configuration of the
-model that predicts an object saw its labels. An unlabelled object, which has no labels to
+that notebook 05 evaluates by nested CV), so neither the weights of the model that predicts an
+object nor its choice among the candidates saw its labels (the candidate grid itself came from
+exploratory CV on the same labels, see `graspkit.strategy.default`). An unlabelled object, which has no labels to
 leak, gets the shipped model. `HeldOutStrategy.source` says so.
 """
 

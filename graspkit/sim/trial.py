@@ -33,7 +33,8 @@ bit-identical results):
 7. place and 8. release: the object is set down and the fingers open.
 
 A planning error is ``ik_failed``, an unsimulable object ``invalid_object``, non-finite or
-absurd velocities ``physics_instability``: recorded outcomes, not exceptions.
+absurd velocities or an object that passes through the table ``physics_instability``: recorded
+outcomes, not exceptions.
 """
 
 from __future__ import annotations
