@@ -26,6 +26,7 @@ The machine may be shared: the numbers are of this run, printed with the load av
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import sys
 import time
@@ -61,9 +62,8 @@ def solver_floor(spec: TrialSpec, physics: PhysicsParams, iterations: list[int],
                  wall_s: float) -> None:
     """The same trial with fewer solver iterations: how much of its wall time the solver takes."""
     print("  the same trial with fewer solver iterations (not converged physics; the outcome is shown):")
-    fewest = None
     for n in sorted(set(iterations), reverse=True):
-        fewer = PhysicsParams(**{**physics.__dict__, "solver_iterations": n})
+        fewer = dataclasses.replace(physics, solver_iterations=n)
         outs = [run_trial(spec, fewer) for _ in range(repeats)]
         w = float(np.median([o.wall_time_s for o in outs]))
         print(f"    {n:3d} iterations: {outs[0].outcome:10s} median {w:.3f} s -> {outs[0].sim_time_s / w:5.1f}x "

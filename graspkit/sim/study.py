@@ -14,8 +14,8 @@ chosen by 4-fold CV on that fold's training objects alone (`graspkit.evaluate.se
 `graspkit.strategy.CANDIDATES`, the procedure that chose the shipped model on all labels and
 that notebook 05 evaluates by nested CV), so neither the weights of the model that predicts an
 object nor its choice among the candidates saw its labels (the candidate grid itself came from
-exploratory CV on the same labels, see `graspkit.strategy.default`). An unlabelled object, which has no labels to
-leak, gets the shipped model. `HeldOutStrategy.source` says so.
+exploratory CV on the same labels, see `graspkit.strategy.default`). An unlabelled object,
+which has no labels to leak, gets the shipped model. `HeldOutStrategy.source` says so.
 """
 
 from __future__ import annotations
@@ -75,8 +75,6 @@ class HeldOutStrategy:
         from ..strategy.dataset import training_set
 
         self.kb = kb.set_index("id")
-        self.labelled = list(labels["object_id"])
-        self.human = human_top(labels)
         self.all_model = default_model()  # first: a stale model stops here, before any fitting
         grid = network_grid(seed=0) if candidates is None else dict(candidates)
         data = training_set(kb, labels)
