@@ -34,7 +34,7 @@ def _is_fraction_phrase(tok: Token) -> bool:
         "/" in tok.lower or any(w in _FRACTION_PARTS for w in tok.lower.split()))
 
 
-def _modifies_noun(toks: list[Token], k: int) -> bool:
+def _in_unit_compound(toks: list[Token], k: int) -> bool:
     """A unit word toks[k] that is part of a name after no number: "a foot pump", "a pound cake"
     (`UNIT_COMPOUNDS`). A closed list, since the words alone cannot tell these from measures
     before a noun: "a kilo bag of rice", "a meter stick", "an inch cube"."""
@@ -83,7 +83,7 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
         facts = toks[i].facts
         if facts.may_start_number if facts.lower == w else MAY_START_NUMBER[w]:
             if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") \
-                    and unit_factor(toks[i + 1].text) and not _modifies_noun(toks, i + 1):
+                    and unit_factor(toks[i + 1].text) and not _in_unit_compound(toks, i + 1):
                 out.append(_number_token(toks, i, i + 1, 1.0))
                 i += 1
                 continue
@@ -114,7 +114,7 @@ def tag_units(toks: list[Token]) -> None:
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
         u = _unit_of(tok, prev, nxt)
-        if u is not None and _modifies_noun(toks, i):
+        if u is not None and _in_unit_compound(toks, i):
             continue  # "a foot pump": no unit, none to lend to "30 long" either
         if u is not None:
             tok.unit, tok.factor = u
@@ -140,8 +140,9 @@ def tag_units(toks: list[Token]) -> None:
 def merge_ranges(toks: list[Token]) -> list[Token]:
     """'10-12 cm', '10 to 12 cm', 'between 10 and 12 cm', '15 cm to 20 cm' -> one CD (midpoint).
 
-    '1-1/2' is the mixed number 1.5. A range may be written high to low ('12-10 cm'); but two
-    measures with their units, the second not larger ('15 cm - 10 cm'), stay two measures.
+    '1-1/2' is the mixed number 1.5. A range may be written high to low ('12-10 cm') with a dash
+    or 'to', between comparable values (the second at least half the first); but 'Model 300 - 25
+    cm', 'size 10 or 8 cm' and two measures with their units ('15 cm - 10 cm') stay apart.
     """
     out: list[Token] = []
     i, n = 0, len(toks)

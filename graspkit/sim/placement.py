@@ -18,8 +18,8 @@ the best combination, comparing in order:
 1. a pre-shaped hand (alpha > 0, see below) clears the object by `PRESHAPE_GAP_M`. The open
    hand (alpha 0) passes unchecked: a power grasp's palm sits `PALM_GAP_M` off the object by
    design, and a class's open pose may already touch the object it wraps. Requiring the open
-   hand not to overlap the object (measured on notebook 07's class census) would flag 507 of
-   its 1962 plans, 89 of which held, and leave the check's precision unchanged (89 % of the
+   hand not to overlap the object would flag 507 of the 1962 plans of notebook 07's class census
+   (a development run), 89 of which held, and leave the check's precision unchanged (89 % of the
    plans passing every criterion held either way), so it is not a criterion;
 2. the object's closure axis is level (one virtual finger cannot be under it);
 3. the grasp is predicted to hold: the thumb and an opposing finger touch the object, with
