@@ -240,6 +240,8 @@ def test_a_fraction_glued_to_its_unit_is_read(text, a):
     ("a three-quarter inch dowel", (1.905, None, None, None)),
     ("two and three-quarters inches long", (6.985, None, None, None)),
     ("an inch and a half thick", (None, None, 3.81, None)),  # the folded tail keeps "thick"
+    ("three quarter inch wide", (None, 1.905, None, None)),  # spaced, singular: not a quarter inch
+    ("two and three quarter inches long", (6.985, None, None, None)),
     ("a foot and a half long, an inch and a half wide", (45.72, 3.81, None, None)),
 ])
 def test_fraction_phrases(text, dims):

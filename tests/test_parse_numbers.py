@@ -74,6 +74,11 @@ def test_hyphenated_fraction_words(word, value):
     ("two and three-quarters inches", 2.75, 3),
     ("one and one-half inches", 1.5, 3),
     ("twenty-five three-quarters", 25.0, 1),  # a fraction after a number needs its "and"
+    ("three quarter inch", 0.75, 2),  # the spaced "three-quarter": a count of parts
+    ("two and three quarter inches", 2.75, 4),
+    ("five eighth of an inch", 0.625, 4),
+    ("twelve quarter inch bolts", 12.0, 1),  # twelve is a count of things, not of parts
+    ("two half", 2.0, 1),
 ])
 def test_read_number_fraction_forms(text, value, consumed):
     assert read_number(text.split(), 0) == (pytest.approx(value), consumed)
