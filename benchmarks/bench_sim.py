@@ -10,8 +10,9 @@ after one warm-up in this process; then the spread of the ratio over the paper's
 trial's cost depends on how many contacts its grasp makes. Reported: simulated seconds per
 wall-clock second of the whole `run_trial` call (planning with the hand's IK, scene set-up, the physics, the trace), and
 its peer in the same process: the bare pybullet stepping of the same world (the AR10 and the
-object, same engine settings, same number of steps) with no trial logic, i.e. the most a trial
-could get at these settings. Their ratio is the trial machinery's overhead. Then the same
+object, same engine settings, same number of steps) with no trial logic and no grasp contacts.
+Then the trial's own time inside pybullet's stepSimulation (its contacts included): the ratio
+it would reach if everything else cost nothing, i.e. the bound at these settings. Then the same
 trial with fewer solver iterations (``--floor-iterations``, default 50, 20, 5): the
 constraint solver's share of a trial's wall time, and the ratio the rest of the trial (Python,
 collision detection, the articulated-body dynamics) leaves even when the solver costs next to
@@ -26,6 +27,7 @@ The machine may be shared: the numbers are of this run, printed with the load av
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import os
 import sys
@@ -56,6 +58,42 @@ def bare_stepping(spec: TrialSpec, n_steps: int, physics: PhysicsParams) -> floa
         for _ in range(n_steps):
             p.stepSimulation(physicsClientId=scene.client)
         return time.perf_counter() - t0
+
+
+@contextlib.contextmanager
+def engine_clock():
+    """Wall seconds spent inside pybullet's stepSimulation while the block runs (a list of one
+    float, filled in as it goes). Patches the module attribute the trial code calls; restored on exit."""
+    real, spent = p.stepSimulation, [0.0]
+
+    def timed_step(*args, **kwargs):
+        t0 = time.perf_counter()
+        try:
+            return real(*args, **kwargs)
+        finally:
+            spent[0] += time.perf_counter() - t0
+
+    p.stepSimulation = timed_step
+    try:
+        yield spent
+    finally:
+        p.stepSimulation = real
+
+
+def engine_bound(spec: TrialSpec, physics: PhysicsParams, repeats: int) -> None:
+    """The trial's own physics steps (its contacts included) against the rest of the trial: the
+    ratio the trial would reach if everything but pybullet's stepping cost nothing."""
+    engine, walls = [], []
+    for _ in range(repeats):
+        with engine_clock() as spent:
+            out = run_trial(spec, physics)
+        engine.append(spent[0])
+        walls.append(out.wall_time_s)
+    e, w = float(np.median(engine)), float(np.median(walls))
+    print(f"  inside stepSimulation: median {e:.3f} s of {w:.3f} s ({e / w:.0%}); the rest of the trial (planning, "
+          f"sensing, commands, trace) {w - e:.3f} s")
+    print(f"  with the rest costing nothing the trial would run at {out.sim_time_s / e:.1f}x real time "
+          f"(the bound at {physics.solver_iterations} iterations; the bare stepping above has no contacts)")
 
 
 def solver_floor(spec: TrialSpec, physics: PhysicsParams, iterations: list[int], repeats: int,
@@ -102,23 +140,31 @@ def main(argv: list[str] | None = None) -> int:
           f"(target >= {TARGET_REALTIME:g}x: {'met' if rt_trial >= TARGET_REALTIME else 'NOT met'})")
     print(f"  bare stepping    median {np.median(bare):.3f} s  -> {rt_bare:5.1f}x real time (peer)")
     print(f"  trial / bare wall-time ratio {np.median(wall) / np.median(bare):.2f}")
+    engine_bound(spec, physics, args.repeats)
     if args.floor_iterations:
         solver_floor(spec, physics, args.floor_iterations, args.repeats, float(np.median(wall)))
 
     # one object's trial is one contact configuration: the spread over the paper's 10 objects
     kb, labels = load_kb(), load_labels()
     rows, human = kb.set_index("id"), study.human_top(labels)
-    ratios = []
+    ratios, bounds = [], []
     for oid in study.paper10_ids(labels):
         s10 = TrialSpec.from_features(oid, rows.loc[oid], human[oid], seed=0, keep_trace=True)
-        o = min((run_trial(s10, physics) for _ in range(args.repeats)), key=lambda o: o.wall_time_s)
+        runs = []
+        for _ in range(args.repeats):
+            with engine_clock() as spent:
+                runs.append((run_trial(s10, physics), spent))
+        o, spent = min(runs, key=lambda r: r[0].wall_time_s)
         if o.sim_time_s == 0.0:  # planning failed before any physics: no ratio to report
             print(f"  {oid:28s} {human[oid]:6s} {o.outcome:12s} (no physics ran)")
             continue
         ratios.append(o.sim_time_s / o.wall_time_s)
-        print(f"  {oid:28s} {human[oid]:6s} {o.outcome:12s} {o.sim_time_s:5.2f} s simulated -> {ratios[-1]:5.1f}x")
+        bounds.append(o.sim_time_s / spent[0])
+        print(f"  {oid:28s} {human[oid]:6s} {o.outcome:12s} {o.sim_time_s:5.2f} s simulated -> {ratios[-1]:5.1f}x "
+              f"(stepping alone {bounds[-1]:5.1f}x)")
     print(f"  the paper's objects with a simulated trial ({len(ratios)}; human class, seed 0, best of "
-          f"{args.repeats}): median {np.median(ratios):.1f}x, range {min(ratios):.1f}-{max(ratios):.1f}x")
+          f"{args.repeats}): median {np.median(ratios):.1f}x, range {min(ratios):.1f}-{max(ratios):.1f}x; "
+          f"their stepping alone {min(bounds):.1f}-{max(bounds):.1f}x")
     if args.no_sweep:
         return 0
 
