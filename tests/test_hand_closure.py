@@ -13,7 +13,7 @@ from graspkit.taxonomy import CLASSES
 @pytest.mark.parametrize("grasp_class", CLASSES)
 def test_plan_on_the_canonical_object(grasp_class):
     preset = class_preset(grasp_class)
-    traj = plan_closure(grasp_class, preset.canonical_cm, steps=12)
+    traj = plan_closure(grasp_class, preset.canonical_cm, steps=12, head_on=False)  # the paper's closure
     assert isinstance(traj, Trajectory) and traj.angles_rad.shape == (12, 10) and traj.servo_targets.shape == (12, 10)
     assert np.all((traj.angles_rad >= LOWER_RAD - 1e-9) & (traj.angles_rad <= UPPER_RAD + 1e-9))
     assert np.all((traj.servo_targets >= 4500) & (traj.servo_targets <= 8000))
@@ -50,7 +50,7 @@ def test_bad_requests():
         plan_closure("wc.abc", (1000, 1000, 1000))
     with pytest.raises(HandError, match="steps"):
         plan_closure("rp.c", (5, 3, 1), steps=1)
-    tiny = plan_closure("rp.b", (5, 0.5, 0.4))  # below the usable range: close all the way
+    tiny = plan_closure("rp.b", (5, 0.5, 0.4), head_on=False)  # below the usable range: close all the way
     assert tiny.clamped and np.allclose(tiny.final_angles_rad, class_preset("rp.b").topology.close_rad, atol=1e-3)
     hi = vf_model("rp.b").d_o_range_mm[1]
     wide = plan_closure("rp.b", (10, 1.1 * hi / 10, 1.0))  # a little above: the model is extrapolated

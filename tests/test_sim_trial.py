@@ -170,3 +170,17 @@ def test_a_seed_must_be_a_whole_number_from_zero(seed):
     with pytest.raises(ValueError, match="TrialSpec.seed must be a whole number >= 0"):
         block(seed=seed)
     assert block(seed=np.int64(3)).placement_error() == block(seed=3).placement_error()
+
+
+def test_a_knife_edge_is_held_by_the_head_on_pinch_and_not_by_the_curl_arcs(monkeypatch):
+    """The fork (c = 1.4 cm, narrower than a pad) pinched across c: the pads' curl arcs land on
+    its edge and it slips out during the lift; the head-on finish holds it."""
+    from graspkit.kb import load_kb
+    from graspkit.sim import ar10
+
+    row = load_kb().set_index("id").loc["ycb-030-fork"]
+    spec = TrialSpec.from_features("ycb-030-fork", row, "rp.c", seed=0, keep_trace=False)
+    held = run_trial(spec)
+    assert held.outcome == "success", held.detail
+    monkeypatch.setattr(ar10, "HEAD_ON", False)
+    assert run_trial(spec).outcome == "drop"

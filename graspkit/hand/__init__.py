@@ -4,7 +4,8 @@
 - ``urdf`` / ``ar10.urdf``: the primitive-geometry URDF; ``kinematics``: numpy FK read from it.
 - ``presets``: topologies h for the six types and the nine classes, canonical objects.
 - ``contact``: closure until contact; ``vf``: d_vf and the linear model d_vf = w1 d_o + w0.
-- ``ik``: two-level (Yamane & Nakamura style) IK; ``closure``: ``plan_closure``.
+- ``ik``: two-level (Yamane & Nakamura style) IK; ``closure``: ``plan_closure``; ``head_on``:
+  the head-on finish of rp closures on objects narrower than a pad.
 - ``bullet``: pybullet loader and handle; ``check``: the closes-on-its-object check.
 
 Names below are imported on first use, so ``import graspkit.hand`` stays light and does not

@@ -6,6 +6,8 @@ follow the straight line d(alpha) = d_start + alpha (d_vf - d_start) while the m
 proximal phalanges keep the shape the topology takes on such an object (the pose where the
 simulated closure stopped on it): a two-level IK (``ik``) at every step. ``squeeze_mm`` closes
 that much beyond the expected contact so that position-controlled servos press on the object.
+Precision-prismatic closures on objects narrower than a fingertip pad finish head-on
+(`graspkit.hand.head_on`): the pads' curl arcs would land them on such an object's edge.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from .head_on import MIN_HEAD_ON_STEPS, contact_distance_mm, head_on_path, wants_head_on
 from .ik import DistanceTask, PointTask, solve
 from .kinematics import fk
 from .model import FINGERS, JOINT_NAMES, LOWER_RAD, N_JOINTS, UPPER_RAD, HandError, angles_to_servo
@@ -36,8 +39,11 @@ class Trajectory:
     alpha (steps,) the completion scale; finger_alpha (steps, 5) per finger (FINGERS order);
     d_vf_mm (steps,) the straight-line closure d(alpha); d_vf_achieved_mm (steps,) what the
     IK reached; d_vf_target_mm the final closure; d_vf_contact_mm where the object should be
-    touched (the fitted model, before the squeeze); clamped: d_o was outside the class's usable
-    range (above it: the model is extrapolated, up to 15 %; below it: the hand closes fully).
+    touched (the fitted model, before the squeeze; face-on pads for a head-on finish); clamped:
+    d_o was outside the class's usable range (above it: the model is extrapolated, up to 15 %;
+    below it: the hand closes fully). approach: ``"shape"`` (the paper's closure throughout) or
+    ``"head-on"`` (`graspkit.hand.head_on`); press_rad: the pose the actuators should press
+    toward past the plan (None: the class's closing pose).
     """
 
     grasp_class: str
@@ -54,6 +60,8 @@ class Trajectory:
     ik_residual_mm: float
     clamped: bool
     fingers: tuple[str, ...] = field(default=FINGERS)
+    approach: str = "shape"
+    press_rad: np.ndarray | None = None
 
     @property
     def steps(self) -> int:
@@ -73,6 +81,7 @@ class Trajectory:
             "d_vf_contact_mm": round(self.d_vf_contact_mm, 2),
             "ik_residual_mm": round(self.ik_residual_mm, 4),
             "clamped": self.clamped,
+            "approach": self.approach,
             "fingers": list(self.fingers),
             "joints": list(JOINT_NAMES),  # the order of angles_rad and servo_targets (servo channels)
             "alpha": np.round(self.alpha, 4).tolist(),
@@ -107,12 +116,14 @@ def _past_contact(preset, start: np.ndarray, contact: np.ndarray, d_target: floa
 
 
 def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *,
-                 squeeze_mm: float = DEFAULT_SQUEEZE_MM) -> Trajectory:
+                 squeeze_mm: float = DEFAULT_SQUEEZE_MM, head_on: bool | None = None) -> Trajectory:
     """Plan the AR10 closure of ``grasp_class`` on an object of (a, b, c) [cm].
 
-    Deterministic and side-effect free (the class's virtual-finger model is computed once per
-    process). Raises HandError for an unknown class, bad dimensions, or an object too large
-    for the class's closure.
+    ``head_on``: finish the closure head-on (`graspkit.hand.head_on`, at least 6 steps); None
+    (default) does so for precision-prismatic classes on objects narrower than a fingertip pad
+    when steps allow, False never (the paper's closure throughout). Deterministic and side-effect free (the class's
+    virtual-finger model is computed once per process). Raises HandError for an unknown class,
+    bad dimensions, or an object too large for the class's closure.
     """
     preset = class_preset(grasp_class)
     dims = _check_dims(object_dims_cm)
@@ -161,10 +172,25 @@ def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *
         angles.append(q)
         achieved.append(float(d_vf_mm(preset, q)))
         planned.append(d)
-    angles = np.array(angles)
-    return Trajectory(grasp_class, dims, d_o, angles, angles_to_servo(angles), alphas,
-                      finger_alpha(preset, angles), np.array(planned), np.array(achieved),
-                      float(d_target), d_contact, worst, clamped)
+    angles, achieved, planned = np.array(angles), np.array(achieved), np.array(planned)
+    press = None
+    if head_on is None:  # auto; a head-on finish needs MIN_HEAD_ON_STEPS samples
+        head_on = wants_head_on(preset, d_o) and steps >= MIN_HEAD_ON_STEPS
+    if head_on:
+        hit = np.flatnonzero(achieved <= d_contact)  # the closing axis is taken where the paper's closure touches
+        contact_pose = angles[int(hit[0]) if hit.size else -1]
+        try:
+            angles, planned, press, residual = head_on_path(preset, angles, achieved, planned, contact_pose, d_o,
+                                                            int(steps), squeeze_mm)
+        except ValueError as exc:
+            raise HandError(str(exc)) from None
+        worst = max(worst, residual)
+        achieved = d_vf_mm(preset, angles)
+        d_contact = contact_distance_mm(d_o)
+        d_target = d_contact - squeeze_mm
+    return Trajectory(grasp_class, dims, d_o, angles, angles_to_servo(angles), np.linspace(0.0, 1.0, len(angles)),
+                      finger_alpha(preset, angles), planned, achieved, float(d_target), d_contact, worst, clamped,
+                      approach="shape" if press is None else "head-on", press_rad=press)
 
 
 def first_deployable(classes_in_order, object_dims_cm, **kwargs: Any) -> tuple[str | None, Trajectory | None, tuple[str, ...]]:

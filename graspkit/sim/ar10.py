@@ -5,7 +5,8 @@ as a floating body, names the FSR links (each finger's distal phalanx), and turn
 planned closure into a `Closure`: the planned joint path for alpha in [0, 1] (the class's
 start pose to the IK solution for the object's grasp size), followed by the class's closing
 pose, which deliberately overshoots the object, as the pose the actuators press toward when
-the fingertips have not yet felt the object at alpha = 1.
+the fingertips have not yet felt the object at alpha = 1 (a head-on finish,
+`graspkit.hand.head_on`, presses on along its closing axis instead).
 
 Fingertip friction: the hand is loaded with lateral friction 1.0 on every link; Bullet
 multiplies coefficients, so each object carries the pair coefficient of the documented table in
@@ -36,6 +37,9 @@ PLAN_STEPS = 12
 #: table-top pinch drives them into the table).
 TUCK_IDLE = True
 TUCKED_RAD = (1.40, 1.60)  # (MCP, PIP) of a tucked finger; the thumb is never idle
+#: Let `graspkit.hand.plan_closure` finish rp closures on objects narrower than a pad head-on
+#: (`graspkit.hand.head_on`); False: the paper's closure throughout.
+HEAD_ON = True
 
 
 class _LoadedAR10:
@@ -94,12 +98,13 @@ class AR10Hand:
     def plan(self, grasp_class: str, dims_cm: tuple[float, float, float]) -> Closure:
         try:
             preset = class_preset(grasp_class)
-            traj = plan_closure(grasp_class, dims_cm, steps=PLAN_STEPS)
+            traj = plan_closure(grasp_class, dims_cm, steps=PLAN_STEPS, head_on=None if HEAD_ON else False)
         except HandError as exc:
             raise PlanningError(str(exc)) from None
         path = np.asarray(traj.angles_rad, dtype=float)
         d_vf = float(traj.d_vf_target_mm)
-        press = np.asarray(preset.topology.close_rad, dtype=float)
+        # a head-on finish presses on along the closing axis; otherwise toward the class's closing pose
+        press = np.asarray(preset.topology.close_rad if traj.press_rad is None else traj.press_rad, dtype=float)
         if TUCK_IDLE and split(grasp_class).type in ("rp", "rc"):
             # fingers a precision grasp does not use are curled out of the way, as a human's are
             for finger in FINGERS:
