@@ -250,6 +250,15 @@ def test_fraction_phrases(text, dims):
     assert r.label in (None, "dowel")  # no fraction word is left over as a label ("three-quarters")
 
 
+@pytest.mark.parametrize("text, dims", [
+    ("three quarter-inch bolts, 5 cm long", (5.0, 0.635, None, None)),  # the hyphen binds quarter to inch
+    ("2 quarter-inch plates, 10 cm wide", (None, 10.0, 0.635, None)),
+])
+def test_a_count_before_a_hyphenated_fraction_unit_counts_things(text, dims):
+    _, got = stated(text)
+    assert got == tuple(None if v is None else pytest.approx(v) for v in dims)
+
+
 @pytest.mark.parametrize("text", [
     "a 5 kg capacity scale weighing 1 kg", "a scale with 5 kg capacity, weighs 1 kg",
     "a scale weighing 1 kg, with a maximum load of 5 kg",

@@ -41,7 +41,8 @@ class Trajectory:
     IK reached; d_vf_target_mm the final closure; d_vf_contact_mm where the object should be
     touched (the fitted model, before the squeeze; face-on pads for a head-on finish); clamped:
     d_o was outside the class's usable range (above it: the model is extrapolated, up to 15 %;
-    below it: the hand closes fully). approach: ``"shape"`` (the paper's closure throughout) or
+    below it: the paper's path closes fully, a head-on finish stops squeeze_mm past the pads'
+    face-on contact). approach: ``"shape"`` (the paper's closure throughout) or
     ``"head-on"`` (`graspkit.hand.head_on`); press_rad: the pose the actuators should press
     toward past the plan (None: the class's closing pose).
     """

@@ -3,22 +3,24 @@
 The paper's closure (`graspkit.hand.closure`) shrinks the virtual-finger distance along a
 straight line, d(alpha) = d_start + alpha (d_vf - d_start), and keeps the middle and proximal
 phalanges in the shape the class takes on its objects (low priority). The fingertips then
-sweep along their curl arcs: the index tip of an rp closure travels some 70 mm across the
-closing axis while d shrinks. On a face wider than the pads that only slides the pad along
+sweep along their curl arcs: on a 12.5 mm rod the index tip of rp.b travels some 55 mm across
+the closing axis while d shrinks. On a face wider than the pads that only slides the pad along
 the face. On an object narrower than a pad (15 mm: a pen, a knife, a key lying on its edge)
 the pad lands on its edge or top and the contact normal leaves the friction cone.
 
 So for rp classes on objects with d_o below `HEAD_ON_BELOW_MM`, the end of the closure is
 replanned (`head_on_path`). The distance task keeps its priority. The low-priority tasks pull
-the fingertips onto the closing axis u of the paper's contact pose instead. The pads then close
-head-on over the last `TRAVEL_MM` on each side, to the contact of a pad face-on with the object
-(d = d_o + both pads' radii) and `squeeze_mm` past it.
+the fingertips onto the closing axis u of the paper's contact pose instead, over a blend, while
+d shrinks to `TRAVEL_MM` per side short of contact. The pads then close along the axis, to the
+contact of a pad face-on with the object (d = d_o + both pads' radii) and `squeeze_mm` past it.
+Only classes whose virtual fingers are fingertips (rp) can finish so.
 
 The thumb's two joints cannot move its tip along an arbitrary line: the pads come within a few
 millimetres of the axis, not exactly on it, and on a rod the thumb barely moves in the last
 stretch while the fingers close onto it. In a development run (the 73 eligible
-objects thinner than 1.5 cm, seed 0) this lifted rp.c from 2.7 % to 26 % of trials held (rp.b:
-1.4 % either way); wider objects never take this path. The same finish on rc classes held
+objects thinner than 1.5 cm, seed 0) this lifted rp.c from 2.7 % to 23 % of trials held (rp.b:
+from 1.4 % to 2.7 %; with a blend of 2 samples in 12 instead of 4, which moves a fingertip 58 mm
+between two samples, rp.c held 26 %); wider objects never take this path. The same finish on rc classes held
 nothing more (1.4 % of rc.ab and rc.bc trials either way), so they keep the paper's path.
 """
 
@@ -39,7 +41,7 @@ TRAVEL_MM = 15.0
 #: The pose the actuators press toward after the plan: the pads this far [mm] past contact.
 PRESS_MM = 8.0
 #: Shares of the samples: the paper's closure up to the head-on start, the blend onto the axis.
-PREFIX_SHARE, BLEND_SHARE = 0.3, 0.2
+PREFIX_SHARE, BLEND_SHARE = 0.3, 0.3  # a tip moves at most ~34 mm between two of 12 samples
 MIN_HEAD_ON_STEPS = 6
 
 
@@ -63,6 +65,8 @@ def head_on_path(preset: ClassPreset, paper_path: np.ndarray, paper_d_mm: np.nda
     touches an object of d_o (the closing axis is taken there). Returns (angles (steps, 10),
     planned d (steps,), press pose (10,), the worst distance-task residual [mm]).
     """
+    if preset.vf2_point != "tip":
+        raise ValueError(f"class {preset.grasp_class} measures d_vf on the middle phalanges: no head-on finish")
     start, close = np.asarray(preset.topology.start_rad), np.asarray(preset.topology.close_rad)
     active = [j for j in range(N_JOINTS) if start[j] != close[j]]
     opposing = [FINGERS.index(f) for f in preset.opposing]
@@ -85,15 +89,17 @@ def head_on_path(preset: ClassPreset, paper_path: np.ndarray, paper_d_mm: np.nda
     n_line = steps - n_prefix - n_blend
     if steps < MIN_HEAD_ON_STEPS or n_line < 2:
         raise ValueError(f"a head-on closure needs at least {MIN_HEAD_ON_STEPS} steps, got {steps}")
-    # the paper's closure up to where the pads are TRAVEL_MM (and the blend) from the object
-    k = int(np.argmax(paper_d_mm <= d_touch + 2 * TRAVEL_MM)) if np.any(paper_d_mm <= d_touch + 2 * TRAVEL_MM) else 0
-    k = max(k, 1)
+    # the paper's closure up to where the pads are TRAVEL_MM (and the blend) from the object;
+    # all of it if it never gets that close, only its start pose if it starts closer
+    near = np.flatnonzero(paper_d_mm <= d_touch + 2 * TRAVEL_MM)
+    k = max(int(near[0]), 1) if near.size else len(paper_d_mm)
     x = np.linspace(0.0, k - 1, n_prefix)
     lo = np.floor(x).astype(int)
     hi = np.minimum(lo + 1, k - 1)
     prefix = paper_path[lo] + (x - lo)[:, None] * (paper_path[hi] - paper_path[lo])
     q = paper_path[k - 1].copy()
     s_first = (float(paper_d_mm[k - 1]) - d_touch) / 2
+    s_axis = min(TRAVEL_MM, s_first)  # where the pads are on the axis; d never grows
     blend_from = [fk(q).points_mm[c, 3] for c in chains]
     worst = 0.0
 
@@ -106,11 +112,11 @@ def head_on_path(preset: ClassPreset, paper_path: np.ndarray, paper_d_mm: np.nda
         return res.angles_rad
 
     rows, planned = [], []
-    for j, s in enumerate(np.linspace(s_first, TRAVEL_MM, n_blend + 1)[1:]):
+    for j, s in enumerate(np.linspace(s_first, s_axis, n_blend + 1)[1:]):
         q = step(q, float(s), (j + 1) / n_blend)
         rows.append(q)
         planned.append(d_touch + 2 * s)
-    for s in np.linspace(TRAVEL_MM, -squeeze_mm / 2, n_line + 1)[1:]:
+    for s in np.linspace(s_axis, -squeeze_mm / 2, n_line + 1)[1:]:
         q = step(q, float(s), 1.0)
         rows.append(q)
         planned.append(d_touch + 2 * s)

@@ -33,7 +33,7 @@ FRACTION_WORDS = {
 _ONE_PART = frozenset("half quarter third fourth fifth eighth tenth".split())
 _PARTS = frozenset("quarters thirds halves eighths fourths fifths tenths".split())
 #: singular part words a count may take, as in "three quarter inch" ("half" never: "two half")
-_COUNTED_PART = frozenset("quarter third fourth fifth eighth tenth".split())
+COUNTED_PART = frozenset("quarter third fourth fifth eighth tenth".split())
 _UNICODE_FRACTIONS = {
     "½": 0.5, "¼": 0.25, "¾": 0.75, "⅓": 1 / 3, "⅔": 2 / 3, "⅛": 0.125, "⅜": 0.375, "⅝": 0.625,
     "⅞": 0.875, "⅕": 0.2,
@@ -41,7 +41,7 @@ _UNICODE_FRACTIONS = {
 #: words read_number may start at besides numbers ("a half", "half a kilo", "one and a half")
 NUMBER_STARTERS = frozenset("a an half quarter one".split())
 #: words after a number that may continue it: "point", "and a half", "a half", "three quarters"
-_TAIL_STARTERS = frozenset(("point", "and", "a", "an", "one")) | _PARTS | _COUNTED_PART
+_TAIL_STARTERS = frozenset(("point", "and", "a", "an", "one")) | _PARTS | COUNTED_PART
 #: words that are a number on their own ("a couple of inches")
 _VAGUE = {"couple": 2.0, "pair": 2.0, "dozen": 12.0}
 
@@ -195,7 +195,7 @@ def _read_tail(words: list[str], base: float, j: int) -> tuple[float, int]:
         return base + frac, k
     # "three quarters (of an)" where base counts parts; "three quarter inch" (the spaced
     # "three-quarter") too: a count of two or more parts
-    if j < n and (words[j] in _PARTS or (words[j] in _COUNTED_PART and _is_part_count(base))):
+    if j < n and (words[j] in _PARTS or (words[j] in COUNTED_PART and _is_part_count(base))):
         return base * FRACTION_WORDS[words[j]], _skip_of_an(words, j + 1)
     return base, j
 
@@ -226,7 +226,7 @@ def _read_fraction_tail(words: list[str], j: int) -> tuple[float | None, int]:
         if v is not None and 0 < v < 1:
             return v, k + 1
     if k < n and k > j and words[k] in _ONES and k + 1 < n and (
-            words[k + 1] in _PARTS or (words[k + 1] in _COUNTED_PART and _is_part_count(_ONES[words[k]]))):
+            words[k + 1] in _PARTS or (words[k + 1] in COUNTED_PART and _is_part_count(_ONES[words[k]]))):
         return _ONES[words[k]] * FRACTION_WORDS[words[k + 1]], _skip_of_an(words, k + 2)
     if k < n and k > j and "-" in words[k]:  # "two and three-quarters"
         v = hyphen_fraction(words[k])

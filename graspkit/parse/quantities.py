@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, UNIT_COMPOUNDS, unit_factor
-from .numbers import is_fraction_token, midpoint, number_value, read_number
+from .numbers import COUNTED_PART, is_fraction_token, midpoint, number_value, read_number
 from .tagging import Token
 from .words import FACTS, IS_MEASURE_WORD, MAY_START_NUMBER
 
@@ -90,6 +90,9 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
             r = read_number(words, i)
             if r is not None:
                 value, j = r
+                if j - 1 > i and words[j - 1] in COUNTED_PART and toks[j - 1].glued:
+                    # "three quarter-inch bolts": the hyphen binds "quarter" to its unit, so three counts things
+                    value, j = read_number(words[:j - 1], i)
                 out.append(_number_token(toks, i, j, value))
                 i = j
                 continue

@@ -48,6 +48,7 @@ class Token:
     factor: float | None = None  # cm or g per unit
     kind: str | None = None  # dimension word kind ("length", "diameter", ...)
     keep: bool = True  # survives stop-word removal
+    glued: bool = False  # joined to the next token by a hyphen ("quarter-inch")
 
 
 def _token(text: str, lower: str, start: int, end: int) -> Token:
@@ -59,7 +60,9 @@ def _hyphen_parts(parts: list[str], start: int) -> list[Token]:
     out, pos = [], start
     for p in parts:
         out.append(_token(p, p.lower(), pos, pos + len(p)))
+        out[-1].glued = True
         pos += len(p) + 1
+    out[-1].glued = False
     return out
 
 
