@@ -144,13 +144,13 @@ def readable(result: PlanResult) -> str:
              f"grasp: {result.grasp_class} ({j['grasp_type']} closing on {j['grasp_dimension']}; {result.chosen_by})"]
     if result.trajectory is not None:
         t = result.trajectory
+        head_on = t.approach == "head-on"
+        below = "the closure stops at the pads' face-on contact" if head_on else "the hand closes fully"
         lines.append(f"closure: d_vf {t.d_vf_mm[0]:.1f} -> {t.d_vf_target_mm:.1f} mm in {len(t.alpha)} steps; "
                      f"final servo targets {' '.join(str(int(s)) for s in t.servo_targets[-1])}"
-                     + ("; head-on finish (the object is narrower than a pad)" if t.approach == "head-on" else "")
+                     + ("; head-on finish (the object is narrower than a pad)" if head_on else "")
                      + (f"; d_o {t.d_o_mm:.0f} mm is outside the class's usable range (above it the closure "
-                        "is extrapolated, below it the hand closes fully"
-                        + (" along the paper's path; the head-on finish stops at the pads' face-on contact"
-                           if t.approach == "head-on" else "") + ")" if t.clamped else ""))
+                        f"is extrapolated, below it {below})" if t.clamped else ""))
     elif result.trajectory_error:
         lines.append(f"closure: {result.trajectory_error}")
     if result.simulation is not None:

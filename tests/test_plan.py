@@ -224,3 +224,17 @@ def test_what_the_parser_dropped_is_a_note(planner):
     notes = planner.plan("a box 10 m long").notes
     assert any(n.startswith("parser: dropped implausible length '10 m'") for n in notes)
 
+
+
+def test_the_readable_plan_says_a_closure_finishes_head_on(planner):
+    from dataclasses import replace
+
+    from graspkit.hand import plan_closure
+    from graspkit.plan import readable
+
+    result = planner.plan(CALCULATOR)
+    rod = replace(result, grasp_class="rp.b", trajectory=plan_closure("rp.b", (14.0, 1.0, 1.0)))
+    text = readable(rod)
+    assert "head-on finish" in text and "stops at the pads' face-on contact" in text  # 10 mm: below rp.b's range
+    assert "closes fully" not in text
+    assert "head-on" not in readable(replace(result, trajectory=plan_closure("rp.b", (8.0, 4.0, 1.5))))

@@ -122,9 +122,11 @@ def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *
 
     ``head_on``: finish the closure head-on (`graspkit.hand.head_on`, at least 6 steps); None
     (default) does so for precision-prismatic classes on objects narrower than a fingertip pad
-    when steps allow, False never (the paper's closure throughout). Deterministic and side-effect free (the class's
-    virtual-finger model is computed once per process). Raises HandError for an unknown class,
-    bad dimensions, or an object too large for the class's closure.
+    when steps allow, False never (the paper's closure throughout).
+
+    Deterministic and side-effect free (the class's virtual-finger model is computed once per
+    process). Raises HandError for an unknown class, bad dimensions, an object too large for
+    the class's closure, or a head-on finish the class cannot take.
     """
     preset = class_preset(grasp_class)
     dims = _check_dims(object_dims_cm)

@@ -17,10 +17,10 @@ Only classes whose virtual fingers are fingertips (rp) can finish so.
 
 The thumb's two joints cannot move its tip along an arbitrary line: the pads come within a few
 millimetres of the axis, not exactly on it, and on a rod the thumb barely moves in the last
-stretch while the fingers close onto it. In a development run (the 73 eligible
-objects thinner than 1.5 cm, seed 0) this lifted rp.c from 2.7 % to 23 % of trials held (rp.b:
-from 1.4 % to 2.7 %; with a blend of 2 samples in 12 instead of 4, which moves a fingertip 58 mm
-between two samples, rp.c held 26 %); wider objects never take this path. The same finish on rc classes held
+stretch while the fingers close onto it. In a development run (the 73 eligible objects thinner
+than 1.5 cm, seed 0) this lifted rp.c from 2.7 % to 23 % of trials held, rp.b from 1.4 % to
+2.7 % (a blend of 2 samples in 12 instead of 4 held 26 % with rp.c, but moved a fingertip 58 mm
+between two samples); wider objects never take this path. The same finish on rc classes held
 nothing more (1.4 % of rc.ab and rc.bc trials either way), so they keep the paper's path.
 """
 
