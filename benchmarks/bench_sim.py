@@ -63,7 +63,8 @@ def bare_stepping(spec: TrialSpec, n_steps: int, physics: PhysicsParams) -> floa
 @contextlib.contextmanager
 def engine_clock():
     """Wall seconds spent inside pybullet's stepSimulation while the block runs (a list of one
-    float, filled in as it goes). Patches the module attribute the trial code calls; restored on exit."""
+    float, filled in as it goes). Patches the module attribute the trial code calls; restored on exit.
+    The wrapper adds about 1 us per step (some 2 ms to a 1864-step trial)."""
     real, spent = p.stepSimulation, [0.0]
 
     def timed_step(*args, **kwargs):
@@ -80,20 +81,14 @@ def engine_clock():
         p.stepSimulation = real
 
 
-def engine_bound(spec: TrialSpec, physics: PhysicsParams, repeats: int) -> None:
+def engine_bound(engine_s: list[float], wall_s: list[float], sim_s: float, iterations: int) -> None:
     """The trial's own physics steps (its contacts included) against the rest of the trial: the
     ratio the trial would reach if everything but pybullet's stepping cost nothing."""
-    engine, walls = [], []
-    for _ in range(repeats):
-        with engine_clock() as spent:
-            out = run_trial(spec, physics)
-        engine.append(spent[0])
-        walls.append(out.wall_time_s)
-    e, w = float(np.median(engine)), float(np.median(walls))
+    e, w = float(np.median(engine_s)), float(np.median(wall_s))
     print(f"  inside stepSimulation: median {e:.3f} s of {w:.3f} s ({e / w:.0%}); the rest of the trial (planning, "
           f"sensing, commands, trace) {w - e:.3f} s")
-    print(f"  with the rest costing nothing the trial would run at {out.sim_time_s / e:.1f}x real time "
-          f"(the bound at {physics.solver_iterations} iterations; the bare stepping above has no contacts)")
+    print(f"  with the rest costing nothing the trial would run at {sim_s / e:.1f}x real time "
+          f"(the bound at {iterations} iterations; the bare stepping above has no contacts)")
 
 
 def solver_floor(spec: TrialSpec, physics: PhysicsParams, iterations: list[int], repeats: int,
@@ -129,7 +124,11 @@ def main(argv: list[str] | None = None) -> int:
     physics = PhysicsParams(solver_iterations=args.solver_iterations)
     print(f"solver iterations {physics.solver_iterations}")
     run_trial(spec, physics)  # warm-up: the hand's per-class virtual-finger model is fitted once per process
-    outs = [run_trial(spec, physics) for _ in range(args.repeats)]
+    outs, engine = [], []
+    for _ in range(args.repeats):
+        with engine_clock() as spent:
+            outs.append(run_trial(spec, physics))
+        engine.append(spent[0])
     sim_s = outs[0].sim_time_s
     wall = np.array([o.wall_time_s for o in outs])
     steps = int(round(sim_s / PhysicsParams().time_step_s))
@@ -140,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
           f"(target >= {TARGET_REALTIME:g}x: {'met' if rt_trial >= TARGET_REALTIME else 'NOT met'})")
     print(f"  bare stepping    median {np.median(bare):.3f} s  -> {rt_bare:5.1f}x real time (peer)")
     print(f"  trial / bare wall-time ratio {np.median(wall) / np.median(bare):.2f}")
-    engine_bound(spec, physics, args.repeats)
+    engine_bound(engine, list(wall), sim_s, physics.solver_iterations)
     if args.floor_iterations:
         solver_floor(spec, physics, args.floor_iterations, args.repeats, float(np.median(wall)))
 
