@@ -83,7 +83,8 @@ _WORDS = ["cm", "mm", "in", "inch", "ft", "'", '"', "x", "by", "kg", "g", "lb", 
           "and", "one", "fifteen", "twenty-five", "-", "to", "between", "(", ")", "/", "or", ".", ",", "ml",
           "fl", "plastic", "wooden", "not", "fragile", "ball", "cube", "made", "of", "weighs", "up", "capacity",
           "1/2", "½", "1,200", "15,5", "-3", "0", "1e9", "12-pack", "3-hole", "6-inch", "#", "3M", "G", "km",
-          "light", "point", "hundred", "ø", "×", "\n"]
+          "light", "point", "hundred", "ø", "×", "\n", "quarter-inch", "''", "⁄", "2⁄3", "nought", "cm-12cm",
+          "ft3in", "5'2\"", "key", "cup", "bottle", "thickness"]
 _TEXTS = st.one_of(
     st.text(),
     st.lists(st.one_of(st.sampled_from(_WORDS), st.integers(-10**6, 10**12).map(str),
@@ -346,3 +347,46 @@ def test_labels_without_dimension_letters_or_split_units(text, label):
 def test_signed_numbers_are_not_number_words(text, warning):
     r = parse(text, impute_missing=False)
     assert r.stated.a_cm is None and any(warning in w for w in r.warnings), r.warnings
+
+
+# -- review fixes, eleventh round ------------------------------------------------------------
+
+@pytest.mark.parametrize("text, dims", [
+    ("a quarter-inch bolt", (0.635, None, None, None)),
+    ("a third-metre stick", (100 / 3, None, None, None)),
+    ("about a quarter-inch", (0.635, None, None, None)),
+    ("and a quarter-inch", (0.635, None, None, None)),
+    ("one and a quarter-inch", (3.175, None, None, None)),
+    ("a man 5'2\" tall", (157.48, None, None, None)), ("a man 6'2\" tall", (187.96, None, None, None)),
+    ("a man 5′3″ tall", (160.02, None, None, None)), ("a man 5’3” tall", (160.02, None, None, None)),
+    ("a 5ft3in pole", (160.02, None, None, None)),
+    ("a 7'' plate", (17.78, None, None, None)), ("a 3'' x 5'' card", (12.7, 7.62, None, None)),
+    ("a 12'' ruler", (30.48, None, None, None)),
+    ("a bolt 2⁄3 inch long", (2 / 3 * 2.54, None, None, None)),
+    ("nought point five kg", (None, None, None, 500.0)), ("point five cm", (0.5, None, None, None)),
+])
+def test_phrasings_of_the_eleventh_review(text, dims):
+    check_valid(text)
+    r, got = stated(text)
+    assert got == tuple(None if v is None else pytest.approx(v) for v in dims)
+    assert r.label not in ("point", "nought point")
+
+
+_BALL_DIAMETER = {"radius": 6.0, "circumference": 70 / math.pi}
+
+
+@pytest.mark.parametrize("text", [
+    "a ball with a 3 cm radius", "a ball with a radius of 3 cm",
+    "a ball with a 70 cm circumference", "a ball with a circumference of 70 cm",
+])
+def test_a_dimension_noun_before_or_after_its_measure(text):
+    d = _BALL_DIAMETER["radius" if "radius" in text else "circumference"]
+    assert stated(text)[1] == (pytest.approx(d), pytest.approx(d), pytest.approx(d), None)
+
+
+@pytest.mark.parametrize("text, dims", [
+    ("a tube 20 cm long with a 2 cm radius", (20.0, 4.0, 4.0, None)),
+    ("a plank with a 2 cm thickness, 1 m long", (100.0, None, 2.0, None)),
+])
+def test_a_measure_before_a_dimension_noun_names_that_dimension(text, dims):
+    assert stated(text)[1] == dims

@@ -90,7 +90,8 @@ def test_triples_and_prefixed_dimensions():
     assert chunks("15 x 8 x 2 cm")[0][0] == "SIZE"
     assert chunks("a length of 15 cm")[0] == ("DIM", ["length", "of", "15", "cm"])
     assert chunks("7 cm in diameter")[0] == ("DIM", ["7", "cm", "in", "diameter"])
-    assert chunks("5 ft 3 in")[0] == ("QTY", ["5", "ft", "3", "in"])
+    # a compound measure is one number before chunking (quantities.merge_compounds): 5.25 ft
+    assert chunks("5 ft 3 in") == [("QTY", ["5", "ft"])]
 
 
 def test_counts_are_not_chunked():
@@ -119,3 +120,10 @@ def test_windows_never_split_a_chunk(runs):
         assert shape(chunk_quantities(tokens)) == whole
     finally:
         chunking.MAX_CHUNK_TOKENS = saved
+
+
+def test_a_measure_before_a_dimension_noun_is_bound_to_it():
+    assert chunks("a ball with a 3 cm radius") == [("DIM", ["3", "cm", "radius"])]
+    assert chunks("a 2 cm thickness, 1 m long") == [("DIM", ["2", "cm", "thickness"]), ("DIM", ["1", "m", "long"])]
+    # a noun before a measure binds first: each noun keeps its own measure
+    assert chunks("length 10 cm width 5 cm") == [("DIM", ["length", "10", "cm"]), ("DIM", ["width", "5", "cm"])]

@@ -50,7 +50,7 @@ def test_size_without_unit_is_reported():
 
 
 def test_choose_mass_prefers_weight_words():
-    text = "a 16 oz cup that weighs 7 g"
+    text = "a 16 oz box that weighs 7 g"  # a box: not a vessel, whose ounces are its capacity
     ms = [m for m in measures(text)[0] if m.quantity == "mass"]
     warnings = []
     assert choose_mass(text, ms, warnings) == 7.0 and warnings
@@ -81,3 +81,37 @@ def test_a_capacity_word_belongs_to_the_nearest_mass(text, mass, capacity):
 ])
 def test_a_size_without_a_unit_is_one_warning(text, warning):
     assert measures(text)[1] == [warning]
+
+
+@pytest.mark.parametrize("text", ["a 32 oz water bottle", "a 16 oz cup", "a Hydro Trail 32 oz wide mouth bottle",
+                                  "a 12 oz travel mug with a lid"])
+def test_ounces_before_a_vessel_are_a_capacity(text):
+    ms, warnings = measures(text)
+    assert [m for m in ms if m.quantity == "mass"] == []
+    assert any("a capacity, not the object's mass" in w for w in warnings)
+
+
+@pytest.mark.parametrize("text, mass", [
+    ("it weighs 32 oz", 907.18), ("a 16 oz jar of honey", 453.59),  # the contents' ounces weigh
+    ("a 16 oz bottle opener", 453.59), ("a 500 g cup", 500.0),
+])
+def test_ounces_that_are_no_vessel_capacity_are_a_mass(text, mass):
+    assert values(text, "mass") == [pytest.approx(mass, abs=0.01)]
+
+
+def test_compound_measures_with_and_or_a_comma():
+    assert values("a pole 5 feet and 3 inches long") == [160.02]
+    assert values("a man 5'2\" tall") == [157.48]
+    assert values("weighs 1 lb and 4 oz", "mass") == values("1 lb, 4 oz", "mass") == [pytest.approx(566.99, abs=0.01)]
+    assert values("weighs 2lbs3oz", "mass") == [pytest.approx(992.23, abs=0.01)]
+    assert values("a box 10 cm and 5 cm") == [10.0, 5.0]
+    m = measures("a 5 ft 3 in pole")[0][0]
+    assert m.text == "5 ft 3 in"  # the measure spans both parts
+
+
+@pytest.mark.parametrize("text, quantity, value", [
+    ("a pen 10cm-12cm long", "length", 11.0), ("a pen 10 cm-12 cm long", "length", 11.0),
+    ("a rod 10mm-12mm thick", "length", 1.1), ("it weighs 1kg-2kg", "mass", 1500.0),
+])
+def test_a_hyphenated_range_with_units_on_both_sides_is_its_midpoint(text, quantity, value):
+    assert values(text, quantity) == [pytest.approx(value)]

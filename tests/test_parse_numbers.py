@@ -82,3 +82,17 @@ def test_hyphenated_fraction_words(word, value):
 ])
 def test_read_number_fraction_forms(text, value, consumed):
     assert read_number(text.split(), 0) == (pytest.approx(value), consumed)
+
+
+def test_the_fraction_slash():
+    assert number_value("2⁄3") == pytest.approx(2 / 3)
+
+
+@pytest.mark.parametrize("words, result", [
+    (["nought", "point", "five", "kg"], (0.5, 3)), (["point", "five", "cm"], (0.5, 2)),
+    (["point", "two", "five"], (0.25, 3)), (["naught", "point", "nought", "five"], (0.05, 4)),
+    (["point", "5", "cm"], None), (["point", "fifteen"], None), (["point"], None),
+])
+def test_decimals_said_aloud_from_nought_or_point(words, result):
+    got = read_number(words, 0)
+    assert got == result if result is None else got[0] == pytest.approx(result[0]) and got[1] == result[1]

@@ -193,3 +193,22 @@ def test_negations_and_false_materials(text, material):
 
 def test_no_before_a_number_does_not_negate_other_qualities():
     assert q("a No. 2 fragile pencil").fragility == "fragile"
+
+
+@pytest.mark.parametrize("text, label", [
+    ("a key", "key"), ("a brass key", "brass key"), ("a saw", "saw"), ("a remote", "remote"),
+    ("an orange", "orange"), ("a t-shirt", "t-shirt"), ("a house key", "house key"), ("an allen key", "allen key"),
+    ("a hand saw", "hand saw"), ("The TV remote is 19 by 6 by 2.5 centimetres", "tv remote"),
+])
+def test_a_head_noun_the_tagger_reads_as_an_adjective_or_verb_is_the_label(text, label):
+    assert q(text).label == label
+
+
+@pytest.mark.parametrize("text, label, material", [
+    ("a sponge", "sponge", "other"), ("a glass", "glass", "glass"), ("a marble", "marble", "other"),
+    ("a stone", "stone", "other"), ("a wire", "wire", None), ("a sponge, 10 cm long", "sponge", "other"),
+    ("The plastic is hard and smooth.", None, "plastic"),  # "the": the material, not a thing
+])
+def test_a_thing_named_by_a_material_noun_after_a_or_an(text, label, material):
+    got = q(text)
+    assert (got.label, got.material) == (label, material)

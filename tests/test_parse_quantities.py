@@ -91,3 +91,42 @@ def test_a_unit_word_before_its_noun_is_no_unit(text):
                                   "a kilo", "100 square cm box", "15 cm box", "a kilo bag", "a meter stick"])
 def test_a_unit_word_before_a_measure_word_stays_a_unit(text):
     assert any(tag in ("NNU", "NNM", "NNV") for _, tag, _ in tagged(text))
+
+
+@pytest.mark.parametrize("text, value", [
+    ("a quarter-inch", 0.25), ("a third-metre", 1 / 3), ("about a quarter-inch", 0.25),
+    ("and a quarter-inch", 0.25), ("one and a quarter-inch", 1.25),
+])
+def test_words_before_a_hyphenated_fraction_unit_that_count_nothing_are_the_number(text, value):
+    """Only a count right before "quarter-inch" counts things ("three quarter-inch bolts")."""
+    assert [v for _, tag, v in tagged(text) if tag == "CD"] == [pytest.approx(value)]
+
+
+@pytest.mark.parametrize("text, value", [
+    ("5 ft 3 in", 5.25), ("5 feet and 3 inches", 5.25), ("1 lb, 4 oz", 1.25), ("1 lb and 4 oz", 1.25),
+    ("2lbs3oz", 2.1875), ("5'2\"", 5 + 2 / 12), ("5′3″", 5.25), ("5’3”", 5.25), ("5ft3in", 5.25),
+    ("1 m 20 cm", 1.2), ("5'2", 5 + 2 / 12), ("5'11", 5 + 11 / 12),  # the inch mark left out
+])
+def test_a_compound_measure_is_one_number_in_its_first_unit(text, value):
+    out = tagged(text)
+    assert len(out) == 2 and out[0][1] == "CD" and out[0][2] == pytest.approx(value)
+    assert out[1][1] in ("NNU", "NNM")
+
+
+@pytest.mark.parametrize("text, cds", [
+    ("10 cm and 5 cm", 2), ("15 cm 6 in", 2), ("5 ft 3 cm", 2), ("2 lb 40 oz", 2),
+    ("20 cm, 10 cm and 5 mm", 3), ("1 m and 20 cm", 2),  # a metric pair with "and" is a list
+])
+def test_measures_that_are_no_compound_stay_apart(text, cds):
+    assert [tag for _, tag, _ in tagged(text)].count("CD") == cds
+
+
+@pytest.mark.parametrize("text", ["12 cm2", "5 m³", "3 cm3"])
+def test_a_digit_glued_after_a_length_unit_is_its_power(text):
+    assert [tag for _, tag, _ in tagged(text)] == ["CD", "NNV", "SYM"]
+
+
+@pytest.mark.parametrize("text", ["5 cm and", "1 lb,", "5 ft and", "5'", "5 ft 3"])
+def test_a_measure_at_the_end_before_a_separator_is_read_alone(text):
+    out = tagged(text)
+    assert out[0][1] == "CD" and out[1][1] in ("NNU", "NNM")

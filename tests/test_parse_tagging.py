@@ -113,3 +113,37 @@ def test_tokenize_fractions_glued_to_units():
         ["a", "1/2", "inch", ",", "½", "in", ",", "1½", "ft", ",", "1", "-", "1/2", "inch", "dowel"]]
     assert words("a 1/2-price, 1-1/2-in-1") == [["a", "1/2-price", ",", "1-1/2-in-1"]]  # not a unit after it
     assert words("12 cm², 5 in³") == [["12", "cm", "²", ",", "5", "in", "³"]]
+
+
+def test_two_foot_marks_are_an_inch_mark():
+    assert words("a 7'' plate, 3’’ x 5′′") == [["a", "7", "''", "plate", ",", "3", "’’", "x", "5", "′′"]]
+    sent = tokenize("a 7'' plate")[0]
+    assert sent[2].lower == "inch" and (sent[2].start, sent[2].end) == (3, 5)
+
+
+def test_a_range_dash_between_units_stays():
+    assert words("10cm-12cm, 10 cm-12 cm") == [["10", "cm", "-", "12", "cm", ",", "10", "cm", "-", "12", "cm"]]
+    assert words("a half-inch TI-84") == [["a", "half", "inch", "TI-84"]]
+
+
+def test_the_fraction_slash_is_a_fraction():
+    sent = tokenize("2⁄3 inch, a 1⁄2-inch dowel")[0]
+    assert [t.text for t in sent] == ["2⁄3", "inch", ",", "a", "1⁄2", "inch", "dowel"]
+    assert sent[0].lower == "2/3" and sent[4].lower == "1/2"
+
+
+def tags(text):
+    sent = tokenize(text)[0]
+    tag_sentence(sent)
+    return {t.text: t.tag for t in sent}
+
+
+def test_a_word_read_as_an_adjective_or_verb_that_ends_a_noun_phrase_is_a_noun():
+    assert tags("a key")["key"] == "NN" and tags("a hand saw")["saw"] == "NN"
+    assert tags("a brass key with a ring")["key"] == "NN" and tags("the remote, 20 cm")["remote"] == "NN"
+    assert tags("A brass key 5 cm long")["key"] == "NN" and tags("a t-shirt.")["t-shirt"] == "NN"
+    # not a head: a predicate, a list of adjectives, a verb, a modifier of a later noun
+    assert tags("a bit rough")["rough"] == "JJ" and tags("a bit awkward to hold")["awkward"] == "JJ"
+    assert tags("a shiny, smooth ball")["shiny"] == "JJ" and tags("the man saw a bird")["saw"] == "VBD"
+    assert tags("a whopping 5 kg dumbbell")["whopping"] == "JJ" and tags("an orange ball")["orange"] == "JJ"
+    assert tags("an extra 5 cm of cord")["extra"] == "JJ" and tags("a remote 20 cm")["remote"] == "NN"

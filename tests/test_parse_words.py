@@ -31,7 +31,7 @@ def test_kind_of_a_token_text_is_the_group_it_matched(text):
 @given(st.sampled_from(_WORDS) | st.text(max_size=6))
 def test_facts_of_a_text(text):
     f = FACTS[text]
-    lower = text.lower()
+    lower = text.lower().replace("\u2044", "/")  # the fraction slash reads as "/"
     assert f.lower == lower
     assert f.has_digit == any(ch.isdigit() for ch in text) and f.has_alpha == any(ch.isalpha() for ch in text)
     assert f.may_start_number == (lower in NUMBER_STARTERS or number_value(lower) is not None)

@@ -33,14 +33,13 @@ from nltk.tree import Tree
 from .tagging import Token
 
 QUANT_GRAMMAR = r"""
-QTY:  {<CD><NNU><CD><NNU>}              # 5 ft 3 in
-      {<CD><NNM><CD><NNM>}              # 1 lb 4 oz
-      {<CD><NNU|NNM|NNV>}                # 15 cm, 500 ml
+QTY:  {<CD><NNU|NNM|NNV>}                # 15 cm, 500 ml; "5 ft 3 in" is one CD (quantities.merge_compounds)
 SIZE: {<CD|QTY><XBY><CD|QTY>(<XBY><CD|QTY>)?}   # 15 x 8 x 2 cm, 10 by 12 in
 DIM:  {<QTY|SIZE><JJD>}                  # 15 cm long, 10 cm square
       {<QTY|SIZE><IN|DT><DT>?<NND>}      # 7 cm in diameter, 5 cm on each side
       {<QTY|SIZE><JJ><NND>}              # 3.8 in outer diameter
       {<NND><IN|EQ>?<RB>?<QTY|SIZE>}     # a length of 15 cm, diameter = 7 cm, diameter roughly 6 cm
+      {<QTY|SIZE><NND>}                  # a 3 cm radius; after the rule above, for length 10 cm width 5 cm
       {<CD><JJD>}                        # 8 wide (the unit comes from the sentence)
       {<CD><IN><NND>}                    # 7 in diameter
 """

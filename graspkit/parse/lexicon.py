@@ -148,6 +148,12 @@ CONTAINER_NOUNS = frozenset("""
 wrapper wrapping wrap packaging package packet pack box carton bottle jar tube bag pouch sachet tin can
 case container tub envelope sheath
 """.split())
+#: vessels for drinks and other liquids: "oz" before one is a fluid ounce, the vessel's capacity
+#: ("a 32 oz water bottle"); boxes and bags (CONTAINER_NOUNS) hold dry goods weighed in ounces
+VESSEL_NOUNS = frozenset("""
+bottle jar cup mug tumbler glass flask thermos jug pitcher carafe canteen can tin tub container
+kettle beaker decanter growler
+""".split())
 #: words that introduce the body material ("made of", "made from")
 MATERIAL_INTRO = frozenset("made constructed built crafted moulded molded formed manufactured cast".split())
 

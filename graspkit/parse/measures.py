@@ -3,8 +3,8 @@
 A number becomes a dimension or a mass only through a unit - its own, the one of its triple
 ("15 x 8 x 2 cm") or, for "8 wide", the nearest length unit of the text. Counts, volumes and
 model numbers ("a pack of 12", "500 ml", "3-hole") therefore never become sizes. Conversions
-given in brackets ("15 cm (6 in)") are read once; capacities ("holds up to 5 kg") are no masses;
-implausible values are dropped with a warning.
+given in brackets ("15 cm (6 in)") are read once; capacities ("holds up to 5 kg", the fluid
+ounces of "a 32 oz water bottle") are no masses; implausible values are dropped with a warning.
 """
 
 from __future__ import annotations
@@ -13,8 +13,9 @@ import math
 import re
 from dataclasses import dataclass
 
+from ..units import canonical_unit
 from .chunking import Chunk, chunk_quantities
-from .lexicon import CAPACITY_WORDS, WEIGHT_WORDS, unit_factor
+from .lexicon import CAPACITY_WORDS, VESSEL_NOUNS, WEIGHT_WORDS, unit_factor
 from .tagging import Token
 
 #: plausible sizes of a graspable object (cm) and masses (g); outside: dropped with a warning
@@ -30,6 +31,8 @@ _CAPACITY_AFTER = frozenset("capacity max maximum load limit".split())
 #: looking back from a mass for a capacity word stops at these
 _WEIGH_VERBS = frozenset("weigh weighs weighed weighing".split())
 _CLAUSE_BREAKS = frozenset(", ; ( )".split())
+#: tags of the words of a noun phrase after a measure ("32 oz wide mouth bottle")
+_NOUN_PHRASE_TAGS = frozenset("JJ JJR JJS NN NNS NNP NNPS VBG VBN".split())
 
 
 @dataclass(frozen=True)
@@ -82,23 +85,13 @@ class _Reader:
 
     # -- chunks --------------------------------------------------------------------------------
     def _qty(self, tokens: list[Token], node: Chunk, dim: str | None, group: int = -1) -> None:
-        toks = [tokens[i] for i in node]  # a QTY holds leaves only (the grammar's first stage)
-        if len(toks) == 4:  # 5 ft 3 in: one measure only when the units agree and shrink
-            (n1, u1, n2, u2) = toks
-            if u1.unit == u2.unit and u1.factor > u2.factor:
-                self._measure(n1.value * u1.factor + n2.value * u2.factor, u1.unit, dim, group, toks)
-            else:
-                self._measure(n1.value * u1.factor, u1.unit, dim, group, toks[:2])
-                self._measure(n2.value * u2.factor, u2.unit, dim, group, toks[2:])
-            return
-        num, unit = toks
+        # a number and its unit (the grammar's first stage); "5 ft 3 in" is one number already
+        num, unit = [tokens[i] for i in node]
+        toks = [num, unit]
         if unit.unit == "length":
             self._add("length", num.value * unit.factor, dim, group, toks)
         elif unit.unit == "mass":
             self._add("mass", num.value * unit.factor, None, group, toks)
-
-    def _measure(self, value: float, quantity: str, dim: str | None, group: int, toks: list[Token]) -> None:
-        self._add(quantity, value, dim if quantity == "length" else None, group, toks)
 
     def _bare(self, tokens: list[Token], i: int, dim: str | None, group: int, span: list[Token]) -> None:
         unit = self._inherited_unit(tokens, i)
@@ -202,6 +195,8 @@ def _is_capacity(tokens: list[Token], first: int, last: int) -> bool:
     """
     if last + 1 < len(tokens) and tokens[last + 1].lower in _CAPACITY_AFTER:
         return True
+    if canonical_unit(tokens[last].lower) == "oz" and _names_vessel(tokens, last + 1):
+        return True
     for k in range(first - 1, max(0, first - 4) - 1, -1):
         t = tokens[k]
         if t.lower in CAPACITY_WORDS:
@@ -209,6 +204,19 @@ def _is_capacity(tokens: list[Token], first: int, last: int) -> bool:
         if t.tag == "CD" or t.lower in _WEIGH_VERBS or t.lower in _CLAUSE_BREAKS:
             return False
     return False
+
+
+def _names_vessel(tokens: list[Token], k: int) -> bool:
+    """Whether the noun phrase at tokens[k] is headed by a vessel (its last noun): "a 32 oz water
+    bottle", "a 16 oz cup" - not "a 16 oz jar of honey", where the ounces weigh the contents."""
+    head = None
+    while k < len(tokens) and tokens[k].tag in _NOUN_PHRASE_TAGS:
+        if tokens[k].tag.startswith("NN"):
+            head = k
+        k += 1
+    if head is None or head + 1 < len(tokens) and tokens[head + 1].lower == "of":
+        return False
+    return tokens[head].lemma in VESSEL_NOUNS or tokens[head].lower in VESSEL_NOUNS
 
 
 def _same_values(a: list[float], b: list[float]) -> bool:

@@ -17,6 +17,7 @@ _ONES = {
     "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
     "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
     "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
+    "nought": 0, "naught": 0,  # British zero: "nought point five kg"
 }
 _TENS = {
     "twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "sixty": 60, "seventy": 70,
@@ -39,7 +40,7 @@ _UNICODE_FRACTIONS = {
     "⅞": 0.875, "⅕": 0.2,
 }
 #: words read_number may start at besides numbers ("a half", "half a kilo", "one and a half")
-NUMBER_STARTERS = frozenset("a an half quarter one".split())
+NUMBER_STARTERS = frozenset("a an half quarter one point".split())
 #: words after a number that may continue it: "point", "and a half", "a half", "three quarters"
 _TAIL_STARTERS = frozenset(("point", "and", "a", "an", "one")) | _PARTS | COUNTED_PART
 #: words that are a number on their own ("a couple of inches")
@@ -50,7 +51,8 @@ NUMBER_WORDS = frozenset(_ONES) | frozenset(_TENS) | frozenset(_SCALES)
 _DIGITS = re.compile(r"[-\u2212]?(?:\d+(?:\.\d*)?|\.\d+)")
 _THOUSANDS = re.compile(r"[-\u2212]?\d{1,3}(?:,\d{3})+(?:\.\d+)?")
 _DECIMAL_COMMA = re.compile(r"[-\u2212]?\d+,\d{1,2}")
-_FRACTION = re.compile(r"([-\u2212]?\d+)/(\d+)")
+#: "/" or U+2044 FRACTION SLASH ("2⁄3"); words.FACTS reads the latter as "/" in a token's lower form
+_FRACTION = re.compile(r"([-\u2212]?\d+)[/\u2044](\d+)")
 _SCIENTIFIC = re.compile(r"[-\u2212]?\d+(?:\.\d+)?[eE][-+]?\d+")
 
 
@@ -158,6 +160,8 @@ def read_number(words: list[str], i: int) -> tuple[float, int] | None:
         if j < n and words[j] in ("a", "an"):
             return FRACTION_WORDS[w], j + 1
         return FRACTION_WORDS[w], _skip_of_an(words, j)
+    if w == "point" and i + 1 < n and _ONES.get(words[i + 1], 10) < 10:  # "point five cm": a decimal
+        return _read_tail(words, 0.0, i)  # said aloud; not "point 5" ("a point 2 cm from the end")
     base = number_value(w)
     if base is None or w in FRACTION_WORDS:
         return None

@@ -21,7 +21,8 @@ and "card" outside "made of" or "sterling silver" (mostly a colour, "silver duct
 object, "a playing card"); resemblance words ("a rubbery feel"). Nylon is fabric in a textile
 object ("running shorts in nylon", `TEXTILE_NOUNS`), plastic otherwise.
 A substance that is the object itself ("a bar of soap", "a kitchen sponge") is its material
-(other), as the knowledge base records it. Texture, rigidity and fragility: the first mention,
+(other), as the knowledge base records it; after "a"/"an" it is also the label ("a sponge",
+"a stone", "a glass"). Texture, rigidity and fragility: the first mention,
 with "not fragile" -> sturdy and "slightly rough" -> medium.
 """
 
@@ -138,13 +139,17 @@ def _label_word(tokens: list[Token], i: int) -> str:
     return tokens[i].lower
 
 
-def _names_no_object(words: list[Token], strict: bool) -> bool:
+def _names_no_object(words: list[Token], strict: bool, counted: bool = False) -> bool:
+    """Whether a noun phrase names no object. counted: it follows "a"/"an", which makes a lone
+    material word a thing ("a sponge", "a glass", "a stone", "a wire": not "the plastic")."""
     head = words[-1]
     if strict:  # single letters are dimension names: "(L x W x H)", "H 10cm W 5cm"
         return head.lemma in GENERIC_NOUNS or head.lower in GENERIC_NOUNS or all(
             w.lower in _META_NOUNS or w.lemma in _META_NOUNS or w.lower in _LABEL_MATERIALS
             or w.lower in GENERIC_NOUNS or len(w.lower) == 1 for w in words)
     if head.lower in PART_NOUNS or head.lemma in PART_NOUNS:  # "a plastic cap", "a lid"
+        return False
+    if counted and all(w.lower in MATERIALS for w in words):
         return False
     if head.lower in GENERIC_NOUNS or head.lemma in GENERIC_NOUNS:  # "wood piece", not "heavy piece"
         before = words[-2] if len(words) > 1 else None
@@ -166,7 +171,8 @@ def _first_label(sentences: list[list[Token]], strict: bool) -> tuple[str | None
             if not words:
                 continue
             head = words[-1]
-            if _names_no_object(words, strict):
+            counted = idx[0] > 0 and tokens[idx[0] - 1].lower in ("a", "an")
+            if _names_no_object(words, strict, counted):
                 continue
             position = {id(tokens[i]): i for i in idx}
             label_words = [_label_word(tokens, position[id(w)]) for w in words]

@@ -23,7 +23,7 @@ _FRACTION_PARTS = frozenset("half quarter quarters third thirds fifth fifths eig
 _MEASURE_WORDS = _SEPARATORS | frozenset(DIM_AFTER) | frozenset(DIM_NOUN) | frozenset(("around", "=", ":"))
 #: words before a unit that make it a volume or an area ("16 fl oz", "100 square cm")
 _MEASURE_PREFIXES = frozenset("fl fluid square sq cubic cu".split())
-_QUOTES = frozenset('"”″\'’′#')
+_QUOTES = frozenset(('"', "”", "″", "'", "’", "′", "#", "''", "’’", "′′"))  # '' is an inch mark (tagging.tokenize)
 #: after a number, "in" is a preposition when one of these follows ("2 in the box", "7 in diameter")
 _IN_IS_PREPOSITION_BEFORE = frozenset("the a an each all total it its one his her this that".split()) | frozenset(DIM_NOUN)
 
@@ -91,8 +91,12 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
             if r is not None:
                 value, j = r
                 if j - 1 > i and words[j - 1] in COUNTED_PART and toks[j - 1].glued:
-                    # "three quarter-inch bolts": the hyphen binds "quarter" to its unit, so three counts things
-                    value, j = read_number(words[:j - 1], i)
+                    # "three quarter-inch bolts": the hyphen binds "quarter" to its unit, so three
+                    # counts things - if it is a count right before "quarter"; in "a quarter-inch"
+                    # and "one and a quarter-inch" the words before it are part of the number
+                    count = read_number(words[:j - 1], i)
+                    if count is not None and count[1] == j - 1:
+                        value, j = count
                 out.append(_number_token(toks, i, j, value))
                 i = j
                 continue
@@ -124,7 +128,7 @@ def tag_units(toks: list[Token]) -> None:
             tok.tag = "NNU" if u[0] == "length" else "NNM"
             if prev is not None and prev.lower in _MEASURE_PREFIXES:
                 tok.tag, tok.unit = "NNV", "other"  # "16 fl oz", "100 square cm"
-            elif nxt is not None and nxt.start == tok.end and nxt.text in ("2", "3", "²", "³"):
+            elif _is_power(tok, nxt, toks[i + 2] if i + 2 < n else None):
                 tok.tag, tok.unit = "NNV", "other"  # cm², cm3
                 nxt.tag, nxt.value = "SYM", None
         elif prev is not None and prev.tag == "CD" and tok.lower in OTHER_UNITS:
@@ -138,6 +142,70 @@ def tag_units(toks: list[Token]) -> None:
             toks[i].value += toks[i + 3].value
             for t in toks[i + 2:i + 4]:
                 t.keep, t.tag = False, "DROP"
+
+
+def _is_power(unit: Token, nxt: Token | None, after: Token | None) -> bool:
+    """Whether the digit glued after a unit is its power: "cm2", "m³". Only a length unit has
+    one; after a foot mark or before another unit the digit is a number ("5'2\"", "5ft3in")."""
+    if nxt is None or nxt.start != unit.end or nxt.text not in ("2", "3", "²", "³"):
+        return False
+    if unit.unit != "length" or unit.text in _QUOTES:
+        return False
+    return after is None or after.start != nxt.end or not IS_MEASURE_WORD[after.lower]
+
+
+def _is_compound(unit: Token, nxt: Token, small: Token, separated: bool) -> bool:
+    """Whether "<number> unit [and|,] nxt small" is one measure: the same quantity in a smaller
+    unit of the same system, less than one of the larger ("5 ft 3 in", "1 lb, 4 oz", "1 m 20 cm");
+    not "10 cm and 5 cm", "15 cm 6 in" (a conversion) or "2 lb 40 oz". Metric measures are
+    written with decimals, so a metric pair with "and" or "," is a list of sides: "20 cm, 10
+    cm and 5 mm"."""
+    if small.tag != unit.tag or nxt.tag != "CD" or nxt.value is None or not small.factor < unit.factor:
+        return False
+    metric = _is_metric(unit.factor)
+    return 0 <= nxt.value * small.factor < unit.factor and metric == _is_metric(small.factor) and not (
+        metric and separated)
+
+
+def _is_metric(factor: float) -> bool:
+    # metric units are powers of ten of the cm and the g; inches, feet, ounces, pounds are not
+    return abs(math.log10(factor) - round(math.log10(factor))) < 1e-9
+
+
+def merge_compounds(toks: list[Token]) -> list[Token]:
+    """'5 ft 3 in', '5 feet and 3 inches', '1 lb, 4 oz', "5'2\"" -> one number in the first unit
+    (5.25 ft); the first unit token then spans the whole measure."""
+    out: list[Token] = []
+    i, n = 0, len(toks)
+    while i < n:
+        tok = toks[i]
+        out.append(tok)
+        if tok.tag == "CD" and tok.value is not None and i + 2 < n and toks[i + 1].tag in ("NNU", "NNM") \
+                and math.isfinite(tok.value):
+            unit = toks[i + 1]
+            separated = toks[i + 2].lower in ("and", ",")
+            k = i + 3 if separated else i + 2  # the second number
+            if k + 1 < n and _is_compound(unit, toks[k], toks[k + 1], separated):
+                tok.value += toks[k].value * toks[k + 1].factor / unit.factor
+                unit.end = toks[k + 1].end
+                out.append(unit)
+                i = k + 2
+                continue
+            if not separated and _inches_after_foot_mark(unit, toks[k], toks[k + 1] if k + 1 < n else None):
+                tok.value += toks[k].value / 12  # "5'2": the inch mark left out
+                unit.end = toks[k].end
+                out.append(unit)
+                i = k + 1
+                continue
+        i += 1
+    return out
+
+
+def _inches_after_foot_mark(unit: Token, nxt: Token, after: Token | None) -> bool:
+    """"5'2 tall": a whole number under 12 glued to a foot mark, with no unit of its own."""
+    return (unit.text in _QUOTES and unit.lower == "foot" and nxt.tag == "CD" and nxt.start == unit.end
+            and nxt.value is not None and nxt.value == int(nxt.value) and 0 <= nxt.value < 12
+            and (after is None or after.tag not in ("NNU", "NNM")))
 
 
 def merge_ranges(toks: list[Token]) -> list[Token]:
@@ -229,6 +297,7 @@ def annotate(toks: list[Token]) -> list[Token]:
     """All domain tagging of one (POS-tagged) sentence, in order."""
     toks = merge_numbers(toks)
     tag_units(toks)
+    toks = merge_compounds(toks)
     toks = merge_ranges(toks)
     tag_measure_words(toks)
     return toks

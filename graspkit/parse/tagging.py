@@ -13,7 +13,19 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
-from .lexicon import STOP_WORDS, unit_factor
+from .lexicon import (
+    DIM_AFTER,
+    FRAGILITY,
+    HEAVY_WORDS,
+    LIGHT_WORDS,
+    RIGIDITY,
+    SHAPE,
+    SOFTENERS,
+    STOP_WORDS,
+    TEXTURE,
+    VAGUE_ADJECTIVES,
+    unit_factor,
+)
 from .numbers import number_value
 from .words import FACTS, TOKEN_RE, WordCache, WordFacts
 
@@ -30,6 +42,7 @@ _ABBREVIATIONS = frozenset("approx appr ca dia diam in ft lb lbs oz no vs etc mm
 #: marks glued to a number that are units: 6" = 6 inches, 5' = 5 feet, 5# = 5 pounds
 _ATTACHED_UNITS = {'"': "inch", "”": "inch", "″": "inch", "'": "foot", "’": "foot", "′": "foot", "#": "pound"}
 _MINUS = frozenset("-\u2212")
+_FOOT_MARKS = frozenset(mark for mark, unit in _ATTACHED_UNITS.items() if unit == "foot")
 
 
 @dataclass(slots=True)
@@ -59,7 +72,7 @@ def _hyphen_parts(parts: list[str], start: int) -> list[Token]:
     """Tokens for the parts of a hyphenated word starting at character ``start``."""
     out, pos = [], start
     for p in parts:
-        out.append(_token(p, p.lower(), pos, pos + len(p)))
+        out.append(_token(p, FACTS[p].lower, pos, pos + len(p)))
         out[-1].glued = True
         pos += len(p) + 1
     out[-1].glued = False
@@ -70,7 +83,7 @@ def _split_compound(text: str, start: int) -> list[Token]:
     """'6-inch' -> 6, inch; '30-cm-long' -> 30, cm, long; '1-1/2-inch' -> 1, -, 1/2, inch;
     '3-hole', '4-in-1' stay one word."""
     parts = text.split("-")
-    mixed = "/" in parts[1]  # "1-1/2-inch": TOKEN_RE's comp puts a fraction only there
+    mixed = "/" in FACTS[parts[1]].lower  # "1-1/2-inch": TOKEN_RE's comp puts a fraction only there
     rest = parts[2:] if mixed else parts[1:]
     if unit_factor(rest[0]) is not None and not any(ch.isdigit() for p in rest for ch in p):
         out = _hyphen_parts(parts, start)
@@ -81,12 +94,37 @@ def _split_compound(text: str, start: int) -> list[Token]:
 
 
 def _split_word(text: str, start: int) -> list[Token]:
-    """'half-inch' -> half, inch; 'six-foot-long' -> six, foot, long; other hyphenated words stay."""
+    """'half-inch' -> half, inch; 'six-foot-long' -> six, foot, long; other hyphenated words stay.
+
+    A part in digits follows a range dash, which stays: '10 cm-12 cm' -> cm, -, 12 and
+    '10cm-12cm' -> cm, -, 12, cm (quantities.merge_ranges reads "10 cm - 12 cm")."""
     parts = text.split("-")
-    if any(unit_factor(p) for p in parts) and all(
-            unit_factor(p) or number_value(p) is not None or p.lower() in _SPLIT_PARTS for p in parts):
-        return _hyphen_parts(parts, start)
-    return [_token(text, text.lower(), start, start + len(text))]
+    if not any(unit_factor(p) for p in parts) or not all(
+            unit_factor(p) or number_value(p) is not None or p.lower() in _SPLIT_PARTS or _number_and_unit(p)
+            for p in parts):
+        return [_token(text, text.lower(), start, start + len(text))]
+    out = []
+    for tok in _hyphen_parts(parts, start):
+        number_unit = _number_and_unit(tok.text)
+        if tok.text[0].isdigit() and out:
+            out[-1].glued = False
+            out.append(_token("-", "-", tok.start - 1, tok.start))
+        if number_unit:
+            number, unit = number_unit
+            out += [_token(number, number, tok.start, tok.start + len(number)),
+                    _token(unit, unit.lower(), tok.start + len(number), tok.end)]
+        else:
+            out.append(tok)
+    return out
+
+
+def _number_and_unit(part: str) -> tuple[str, str] | None:
+    """'12cm' -> ('12', 'cm'): digits glued to a unit, a part of a hyphenated word."""
+    m = _NUMBER_AND_UNIT.fullmatch(part)
+    return m.groups() if m is not None and unit_factor(m.group(2)) else None
+
+
+_NUMBER_AND_UNIT = re.compile(r"(\d+(?:\.\d+)?)([^\W\d_]+)")
 
 
 _SPLIT_PARTS = frozenset("and a an quarter half long wide thick tall high deep".split())
@@ -135,15 +173,21 @@ def tokenize(text: str) -> list[list[Token]]:
             if (current and current[-1].text in _MINUS and current[-1].end == s
                     and (len(current) < 2 or current[-2].end < current[-1].start or current[-2].tag != "num")):
                 sign = current.pop()
-                tok = _token("-" + tok_text, "-" + tok_text, sign.start, e)
+                tok = _token("-" + tok_text, "-" + facts.lower, sign.start, e)
             else:
-                tok = Token(tok_text, tok_text, s, e, facts)
+                tok = Token(tok_text, facts.lower, s, e, facts)
             tok.tag = "num"  # provisional, replaced by the tagger
             current.append(tok)
             continue
         # symbols
         if tok_text in _ATTACHED_UNITS and current and current[-1].tag == "num" and current[-1].end == s:
             current.append(Token(tok_text, _ATTACHED_UNITS[tok_text], s, e, facts))
+            continue
+        if tok_text in _FOOT_MARKS and current and current[-1].lower == "foot" and current[-1].end == s \
+                and current[-1].text in _FOOT_MARKS:
+            # two foot marks are an inch mark ("7''"), as two primes are a double prime (″)
+            mark = current[-1].text + tok_text
+            current[-1] = Token(mark, "inch", current[-1].start, e, FACTS[mark])
             continue
         if tok_text == "." and current and current[-1].lower in _ABBREVIATIONS and _next_is_lower(text, e):
             current[-1].end = e
@@ -218,6 +262,50 @@ def tag_sentence(tokens: list[Token]) -> None:
                 tag = "NN"
         tok.tag = prev = tag
         tok.lemma = lemmatize(tok.lower, tag) if _LEMMATIZED[tag] else tok.lower
+    for i, tok in enumerate(tokens):
+        if tok.tag in _MISREAD_HEAD_TAGS and tok.lower not in _PREDICATE_WORDS and _heads_noun_phrase(tokens, i):
+            tok.tag, tok.lemma = "NN", tok.lower
+
+
+# The lexicon gives many object names only an adjective or past-tense reading ("key", "remote",
+# "orange", "t-shirt" JJ; "saw" VBD). Such a word is the noun it names when it ends a noun phrase
+# that a determiner opens: "a key", "a house key", "a brass key with a ring", "a saw, 30 cm".
+# A quality or dimension word there is a predicate ("a bit rough", "a little heavy").
+_MISREAD_HEAD_TAGS = frozenset("JJ VBD VBP".split())
+_PREDICATE_WORDS = frozenset(TEXTURE) | frozenset(RIGIDITY) | frozenset(FRAGILITY) | frozenset(SHAPE) | \
+    LIGHT_WORDS | HEAVY_WORDS | frozenset(DIM_AFTER) | VAGUE_ADJECTIVES
+#: tags of the words between a determiner and the head of its noun phrase
+_MODIFIER_TAGS = frozenset("JJ JJR JJS NN NNS NNP NNPS VBN VBG CD".split())
+#: tags of a word that cannot continue a noun phrase: a preposition or a verb
+_AFTER_PHRASE_TAGS = frozenset("IN TO VBZ VBD VBP MD".split())
+_AFTER_PHRASE_MARKS = frozenset(".!?;:()[]-–—")
+#: after a comma, these continue a list of adjectives: "a shiny, smooth ball"
+_LIST_GOES_ON_TAGS = frozenset("JJ JJR JJS RB VBN VBG CC".split())
+
+
+def _heads_noun_phrase(tokens: list[Token], i: int) -> bool:
+    """Whether tokens[i] ends a noun phrase a determiner opens (see _MISREAD_HEAD_TAGS)."""
+    k = i - 1
+    while k >= 0 and tokens[k].tag in _MODIFIER_TAGS:
+        if tokens[k].lower in SOFTENERS:  # "a bit awkward"
+            return False
+        k -= 1
+    if k < 0 or tokens[k].tag not in ("DT", "PRP$"):
+        return False
+    n = len(tokens)
+    if i + 1 == n:
+        return True
+    nxt = tokens[i + 1]
+    if nxt.tag in _AFTER_PHRASE_TAGS or nxt.text in _AFTER_PHRASE_MARKS:
+        return True
+    if nxt.text == ",":
+        return i + 2 == n or tokens[i + 2].tag not in _LIST_GOES_ON_TAGS
+    # "a key 5 cm long", "a remote 20 cm": the head's size; not "a whopping 5 kg dumbbell", "an
+    # extra 5 cm of cord", where the measure and the word before it modify what follows
+    if nxt.tag != "CD" or i + 2 == n or unit_factor(tokens[i + 2].text) is None:
+        return False
+    return i + 3 == n or tokens[i + 3].lower in DIM_AFTER or tokens[i + 3].text in _AFTER_PHRASE_MARKS \
+        or tokens[i + 3].text == ","
 
 
 def mark_stop_words(tokens: list[Token]) -> None:

@@ -9,9 +9,9 @@ its recency list on every hit). Right after other code has run - the benchmark's
 blocks, or any caller's own work - each of those lookups is a few cache misses, and tagging
 became the costliest step of a parse; one lookup per token touches a few lines of memory instead.
 
-    >>> f = FACTS["Plastic"]
+    >>> f = FACTS["Mug"]  # a title-case word: NNP, but first in a sentence its lower form's tag
     >>> f.lower, f.tag, f.first_tag, f.has_digit
-    ('plastic', 'NNP', 'NN', False)
+    ('mug', 'NNP', 'NN', False)
 """
 
 from __future__ import annotations
@@ -26,13 +26,15 @@ from .lexicon import OTHER_UNITS, unit_factor
 from .numbers import NUMBER_STARTERS, number_value
 
 _FRACS = "½¼¾⅓⅔⅛⅜⅝⅞⅕"
+#: U+2044 FRACTION SLASH, as in "2⁄3": a token's lower form has "/" for it (so readers look for "/" only)
+FRACTION_SLASH = "\u2044"
 #: what a token is (tagging.tokenize); the group that matches is the token's kind
 TOKEN_RE = re.compile(
     r"(?P<sci>\d+(?:\.\d+)?[eE][-+]?\d+)"  # "2.5e1" is one number, not 2.5, "e", 1
     # a number glued to a word: "6-inch", "3-hole"; also a fraction or mixed number, "1/2-inch",
     # "1½-inch", "½-inch", "1-1/2-inch" (tagging._split_compound splits off a unit)
-    rf"|(?P<comp>(?:\d+(?:\.\d+)?|\d+(?:-\d+)?/\d+|\d*[{_FRACS}])-[^\W\d_][^\W_]*(?:-[^\W_]+)*)"
-    rf"|(?P<num>\d+(?:[.,]\d+)*(?:/\d+)?[{_FRACS}]?|\.\d+|[{_FRACS}])"
+    rf"|(?P<comp>(?:\d+(?:\.\d+)?|\d+(?:-\d+)?[/{FRACTION_SLASH}]\d+|\d*[{_FRACS}])-[^\W\d_][^\W_]*(?:-[^\W_]+)*)"
+    rf"|(?P<num>\d+(?:[.,]\d+)*(?:[/{FRACTION_SLASH}]\d+)?[{_FRACS}]?|\.\d+|[{_FRACS}])"
     r"|(?P<word>[^\W\d_]+(?:['’][^\W\d_]+)*(?:-[^\W_]+)*)"
     r"|(?P<sym>\S)"
 )
@@ -121,7 +123,7 @@ def _kind(text: str) -> str | None:
 
 
 def _facts(text: str) -> WordFacts:
-    lower = text.lower()
+    lower = text.lower().replace(FRACTION_SLASH, "/")
     if lower == text:
         lower = text  # the cache's own key: a token's lower form is then memory already read
     return WordFacts(lower, _kind(text), word_tag(text), first_word_tag(text), any(ch.isdigit() for ch in text),
