@@ -103,11 +103,17 @@ ROWS: tuple[Row, ...] = (
 )
 
 
+def _best_baseline(data: dict[str, Any]) -> str:
+    """The best of the paper's four baselines in notebook 03 (Gower has its own row)."""
+    scores = {k: v for k, v in data["recall_top1"].items() if k not in ("jpd", "gower")}
+    return max(scores, key=scores.__getitem__)
+
+
 def lookup(data: dict[str, Any], key: str) -> Any:
     if key == "vf_fit_r2_min":
         return min(data["vf_fit_r2"].values())
-    if key == "recall_top1_best_baseline":  # the paper's four baselines (Gower has its own row)
-        return max(v for k, v in data["recall_top1"].items() if k not in ("jpd", "gower"))
+    if key == "recall_top1_best_baseline":
+        return data["recall_top1"][_best_baseline(data)]
     value: Any = data
     for part in key.split("/"):
         value = value[part]
@@ -116,16 +122,23 @@ def lookup(data: dict[str, Any], key: str) -> Any:
 
 def interval(data: dict[str, Any], key: str) -> tuple[float, float] | None:
     """The 95 % interval stored beside ``key``, if the notebook wrote one: ``<key>_ci95`` as
-    [lo, hi], or ``<key>_ci`` as a `graspkit.scores.Interval` dict (notebook 05)."""
-    try:
-        lo, hi = lookup(data, f"{key}_ci95")
-    except (KeyError, TypeError, ValueError):
+    [lo, hi]; for a nested ``<group>/<name>``, ``<group>_ci95/<name>`` (notebook 03's
+    ``recall_top1_ci95/jpd``); or ``<key>_ci`` as a `graspkit.scores.Interval` dict (notebook 05)."""
+    if key == "recall_top1_best_baseline":
+        key = f"recall_top1/{_best_baseline(data)}"
+    group, _, name = key.rpartition("/")
+    candidates = [f"{key}_ci95"] + ([f"{group}_ci95/{name}"] if group else [])
+    for candidate in candidates:
         try:
-            stored = lookup(data, f"{key}_ci")
-            lo, hi = stored["lo"], stored["hi"]
-        except (KeyError, TypeError, ValueError, IndexError):
-            return None
-    return float(lo), float(hi)
+            lo, hi = lookup(data, candidate)
+            return float(lo), float(hi)
+        except (KeyError, TypeError, ValueError):
+            continue
+    try:
+        stored = lookup(data, f"{key}_ci")
+        return float(stored["lo"]), float(stored["hi"])
+    except (KeyError, TypeError, ValueError, IndexError):
+        return None
 
 
 def fmt(value: Any, percent: bool, decimals: int | None = None) -> str:

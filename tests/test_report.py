@@ -48,3 +48,16 @@ def test_an_interval_beside_a_value_is_shown_with_it():
     # notebook 05 stores its intervals as scores.Interval dicts beside the value
     nb05 = {"cv_f_m": 0.52, "cv_f_m_ci": {"value": 0.52, "lo": 0.45, "hi": 0.6}}
     assert value_cell(nb05, Row("05_grasp_strategy", "cv_f_m", "", percent=True)) == "52.0 % (45.0–60.0 %)"
+
+
+def test_an_interval_stored_under_the_groups_name_is_found():
+    """Notebook 03 stores recall_top1/jpd's interval as recall_top1_ci95/jpd; the best baseline
+    row shows the interval of the baseline it reports."""
+    from graspkit.report import Row, value_cell
+
+    nb03 = {"recall_top1": {"jpd": 0.943, "euclidean": 0.909, "cosine": 0.892, "gower": 0.95},
+            "recall_top1_ci95": {"jpd": [0.926, 0.960], "euclidean": [0.886, 0.931], "cosine": [0.87, 0.91],
+                                 "gower": [0.93, 0.97]}}
+    assert value_cell(nb03, Row("03_knowledge_acquisition", "recall_top1/jpd", "", percent=True)) == "94.3 % (92.6–96.0 %)"
+    best = Row("03_knowledge_acquisition", "recall_top1_best_baseline", "", percent=True)
+    assert value_cell(nb03, best) == "90.9 % (88.6–93.1 %)"  # euclidean: Gower is not one of the paper's four
