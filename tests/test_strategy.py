@@ -123,6 +123,23 @@ def test_transform_is_logs_ratios_and_density():
     assert missing[0, 7:12].sum() == pytest.approx(1.0)
 
 
+def test_imputed_dimensions_keep_the_order_a_b_c():
+    """A stated b above the median a must not make b / a > 1 (no training object has it)."""
+    enc = np.stack([encode(CALCULATOR), encode(ObjectFeatures(10, 5, 2, 50, "prism", "wood", "rigid",
+                                                              "rough", "sturdy"))])
+    t = FeatureTransform.fit(enc)  # medians: a 12.4, b 6.3, c 1.7 cm (geometric means of two)
+
+    def dims(**stated):
+        z = t.transform(ObjectFeatures(**stated)) * t.std + t.mean
+        return np.exp(z[0, :3])
+
+    np.testing.assert_allclose(dims(b_cm=30.0), [30.0, 30.0, np.sqrt(1.5 * 2)])
+    np.testing.assert_allclose(dims(b_cm=0.5), [np.sqrt(15.4 * 10), 0.5, 0.5])
+    np.testing.assert_allclose(dims(a_cm=1.0), [1.0, 1.0, 1.0])
+    np.testing.assert_allclose(dims(a_cm=20.0, c_cm=8.0), [20.0, 8.0, 8.0])
+    np.testing.assert_allclose(dims(), np.sqrt([15.4 * 10, 7.9 * 5, 1.5 * 2]))  # nothing stated: the medians
+
+
 def test_save_load_and_hash_check(tmp_path, fitted, data):
     path = fitted.save(tmp_path / "m.pt", {"note": "test"})
     meta = json.loads(path.with_suffix(".json").read_text())

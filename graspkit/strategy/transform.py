@@ -10,8 +10,8 @@ proportions rather than on absolute differences. So the numeric features enter a
 followed by the 22 one-hot columns unchanged. Every column is then standardized with the
 training mean and standard deviation, which are fitted once and stored with the model.
 
-A missing numeric feature (NaN in the encoding) takes the training median of its log; a
-missing categorical feature takes the training frequencies of its values, i.e. it looks like
+A missing numeric feature (NaN in the encoding) takes the training median of its log, moved
+where needed to keep a >= b >= c around the stated dimensions; a missing categorical feature takes the training frequencies of its values, i.e. it looks like
 the average training object rather than like a category of its own. Acquired features (from
 the knowledge base) are complete; this only matters for partial queries.
 """
@@ -95,6 +95,21 @@ def _derived(numeric_cm_g: np.ndarray) -> np.ndarray:
     return np.column_stack([a, b, c, m, b - a, c - b, m - (a + b + c)])
 
 
+def _impute_numeric(num: np.ndarray, median: np.ndarray) -> np.ndarray:
+    """Missing a, b, c [cm] and m [g] take the training medians, kept in the order a >= b >= c
+    around the stated dimensions: with only b = 30 cm stated, a median a of 15 cm would give
+    b / a = 2, a proportion no training object has (b / a <= 1 by definition)."""
+    a, b, c, m = (num[:, i].copy() for i in range(4))
+    missing = np.isnan(num)
+    stated_max = np.fmax(b, c)  # NaN only where neither is stated
+    stated_min = np.fmin(a, b)
+    a = np.where(missing[:, 0], np.fmax(median[0], stated_max), a)
+    c = np.where(missing[:, 2], np.fmin(median[2], stated_min), c)
+    b = np.where(missing[:, 1], np.clip(median[1], c, a), b)
+    m = np.where(missing[:, 3], median[3], m)
+    return np.column_stack([a, b, c, m])
+
+
 @dataclass(frozen=True, eq=False)
 class FeatureTransform:
     """Fitted numeric transform: log features, imputation values and standardization.
@@ -127,8 +142,7 @@ class FeatureTransform:
 
     @staticmethod
     def _raw(enc: np.ndarray, ln_median: np.ndarray, cat_mean: np.ndarray) -> np.ndarray:
-        num = enc[:, :_N_NUM]
-        num = np.where(np.isnan(num), np.exp(ln_median), num)
+        num = _impute_numeric(enc[:, :_N_NUM], np.exp(ln_median))
         cat = enc[:, _N_NUM:]
         cat = np.where(np.isnan(cat), cat_mean, cat)
         return np.hstack([_derived(num), cat])
