@@ -185,3 +185,18 @@ def encode_frame(frame: Any) -> np.ndarray:
         block[~known] = np.nan
         out[:, FEATURE_SLICES[name]] = block
     return out
+
+
+def twin_groups(ids: Iterable[str], encoded: np.ndarray) -> np.ndarray:
+    """A group label per object for held-out splits: the first id (in row order) whose encoded
+    features equal this one's (missing equal to missing). Objects with identical features (the
+    Yale glass container and glass jar) are one object to every model here, so a split that
+    put one in training and its twin in the test fold would test on a training input."""
+    ids = list(ids)
+    enc = np.asarray(encoded, dtype=float)
+    if enc.shape[0] != len(ids):
+        raise FeatureError(f"{len(ids)} ids for {enc.shape[0]} encoded rows")
+    missing = np.isnan(enc)
+    keys = np.hstack([np.where(missing, -1.0, enc.round(9)), missing])
+    first: dict[bytes, str] = {}
+    return np.array([first.setdefault(key.tobytes(), oid) for key, oid in zip(keys, ids)], dtype=object)

@@ -66,8 +66,21 @@ def test_grouped_folds_partition_the_groups():
 def test_cross_val_never_trains_on_the_test_object(data):
     Spy.seen = []
     cross_val_proba(Spy, data, k=5)
-    for (_, te), seen in zip(grouped_folds(data.ids, 5, 0), Spy.seen):
+    for (_, te), seen in zip(grouped_folds(data.groups, 5, 0), Spy.seen):
         assert not {data.encoded[i].tobytes() for i in te} & seen
+
+
+def test_cross_val_on_the_labels_never_tests_on_a_training_input():
+    """The labelled set holds identical-feature twins (the Yale glass container and glass jar):
+    they fall in one fold, so no test row's features were trained on."""
+    from graspkit.strategy.dataset import training_set
+
+    labelled = training_set()
+    Spy.seen = []
+    for seed in (0, 1, 2):
+        cross_val_proba(Spy, labelled, k=5, seed=seed)
+    for i, (_, te) in enumerate(f for seed in (0, 1, 2) for f in grouped_folds(labelled.groups, 5, seed)):
+        assert not {labelled.encoded[j].tobytes() for j in te} & Spy.seen[i]
 
 
 def test_nested_selection_never_sees_the_outer_test_fold(data):
@@ -75,7 +88,7 @@ def test_nested_selection_never_sees_the_outer_test_fold(data):
     proba, chosen = nested_cross_val_proba({"spy": Spy, "worst": Worst}, data, k=3, k_inner=3)
     assert not np.isnan(proba).any()
     assert chosen == ["spy"] * 3  # the bad candidate is never picked
-    folds = grouped_folds(data.ids, 3, 0)
+    folds = grouped_folds(data.groups, 3, 0)
     per_outer = len(Spy.seen) // 3  # 3 inner fits + 1 refit of the winner per outer fold
     for j, (_, te) in enumerate(folds):
         test_rows = {data.encoded[i].tobytes() for i in te}

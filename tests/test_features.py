@@ -17,6 +17,7 @@ from graspkit.features import (
     encode_frame,
     encode_many,
     sort_dimensions,
+    twin_groups,
 )
 
 
@@ -77,3 +78,13 @@ def test_encode_frame_matches_encode():
     for feat in CATEGORICAL:
         block = encode_frame(frame.iloc[:1])[0, FEATURE_SLICES[feat]]
         assert block.sum() == 1
+
+
+def test_twin_groups_join_identical_features_only():
+    rows = [ObjectFeatures(10, 5, 2, 50, "prism", "wood"), ObjectFeatures(10, 5, 2, 50, "prism", "wood"),
+            ObjectFeatures(10, 5, 2, 51, "prism", "wood"), ObjectFeatures(10, 5, 2, 50, "prism"),
+            ObjectFeatures(10, 5, 2, 50, "prism")]
+    groups = twin_groups(["a", "b", "c", "d", "e"], encode_many(rows))
+    assert list(groups) == ["a", "a", "c", "d", "d"]  # missing material equals missing, not wood
+    with pytest.raises(FeatureError, match="2 ids for 5"):
+        twin_groups(["a", "b"], encode_many(rows))

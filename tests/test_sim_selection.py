@@ -60,6 +60,16 @@ def test_object_folds_are_a_deterministic_partition():
     assert folds != selection.object_folds(ids, 4, seed=4)
     with pytest.raises(ValueError, match="n_folds"):
         selection.object_folds(ids, 12, seed=0)
+    # a twin goes with the object it maps to; without twins the split is as before
+    twinned = selection.object_folds(ids, 4, seed=3, twin_of={"o5": "o2"})
+    assert twinned["o5"] == twinned["o2"] and set(twinned) == set(ids)
+    assert selection.object_folds(ids, 4, seed=3, twin_of={}) == folds
+
+
+def test_design_twins_are_objects_the_model_cannot_tell_apart():
+    census = pd.DataFrame({"object_id": ["x", "x", "y", "y", "z", "z"], "grasp_class": ["rp.b", "rp.c"] * 3})
+    design = pd.DataFrame({"a_cm": [5.0, 5.0, 5.0, 5.0, 5.0, 5.0], "prior": [0.2, 0.8, 0.2, 0.8, 0.3, 0.7]})
+    assert selection.design_twins(census, design) == {"y": "x"}
 
 
 def test_model_learns_which_class_holds_and_refuses_one_outcome(kb_rows):

@@ -68,6 +68,8 @@ def test_learned_classes_are_held_out(data, held_out):
         held = {i for i, g in st.fold_of.items() if g == f}
         assert not ids & held and len(ids) + len(held) == n and model.n_train_ == len(ids)
         assert st.selected_on[f] == ids  # the configuration was chosen on the fold's training objects
+    # identical-feature twins share a fold (the glass jar is the glass container to the network)
+    assert st.fold_of["yale-glass-jar"] == st.fold_of["yale-glass-container"]
     assert len(st.chosen) == 4 and set(st.chosen) <= {"tanh32-object-s0", "tanh32-object-s3", "tanh32-reliability-s0",
                                                        "tanh32-reliability-s3"}
     unlabelled = next(i for i in kb["id"] if i not in st.fold_of)

@@ -18,7 +18,8 @@ CRITERIA = ("f_l+f_m", "cross_entropy")
 
 
 def grouped_folds(groups: Any, k: int = 5, seed: int = 0) -> list[tuple[np.ndarray, np.ndarray]]:
-    """K (train, test) index pairs; each group (object) falls in exactly one test fold."""
+    """K (train, test) index pairs; each group (an object, `TrainingSet.groups`) falls in exactly
+    one test fold."""
     groups = np.asarray(groups)
     unique = np.unique(groups)
     if not 2 <= k <= len(unique):
@@ -36,7 +37,7 @@ def fit_predict(factory: Factory, train: TrainingSet, test: TrainingSet) -> np.n
 def cross_val_proba(factory: Factory, data: TrainingSet, *, k: int = 5, seed: int = 0) -> np.ndarray:
     """Out-of-fold (n, 9) probabilities of grouped K-fold CV."""
     out = np.full((len(data), 9), np.nan)
-    for tr, te in grouped_folds(data.ids, k, seed):
+    for tr, te in grouped_folds(data.groups, k, seed):
         out[te] = fit_predict(factory, data.subset(tr), data.subset(te))
     return out
 
@@ -85,7 +86,7 @@ def nested_cross_val_proba(candidates: Grid, data: TrainingSet, *, k: int = 5, k
         (name, factory), = candidates.items()
         return cross_val_proba(factory, data, k=k, seed=seed), [name] * k
     out, chosen = np.full((len(data), 9), np.nan), []
-    for tr, te in grouped_folds(data.ids, k, seed):
+    for tr, te in grouped_folds(data.groups, k, seed):
         train = data.subset(tr)
         best = select(candidates, train, k=k_inner, seed=seed + 1, criterion=criterion).best
         chosen.append(best)
@@ -172,7 +173,7 @@ def learning_curve(factory: Factory, data: TrainingSet, fractions: tuple[float, 
         for s in seeds:
             rng = np.random.default_rng(1000 + s)
             out = np.full((len(data), 9), np.nan)
-            for tr, te in grouped_folds(data.ids, k, s):
+            for tr, te in grouped_folds(data.groups, k, s):
                 keep = rng.permutation(tr)[:max(2, round(frac * len(tr)))]
                 sizes.append(len(keep))
                 out[te] = fit_predict(factory, data.subset(np.sort(keep)), data.subset(te))

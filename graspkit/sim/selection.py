@@ -11,7 +11,8 @@ plan on it.
 The model (`SuccessModel`, scikit-learn's histogram gradient boosting, fixed settings, no early
 stopping, so a fit is deterministic) is always evaluated held out: `held_out_choices` splits
 the objects into folds and predicts each object's classes with the model fitted on the other
-folds' objects only, so no object's own trials are in the data its choice was learned from.
+folds' objects only, so no object's own trials (nor those of a twin the model cannot tell
+from it) are in the data its choice was learned from.
 The trials are of one seed (one draw of the localization error per object, the same for all
 its classes), so the folds already keep each object's draw out of the model that chooses for
 it; the notebook also re-runs the chosen classes on another seed, whose draws no training trial
@@ -101,13 +102,33 @@ def _one_thread():
     return threadpool_limits(limits=1, user_api="openmp")
 
 
-def object_folds(object_ids: Sequence[str], n_folds: int, seed: int) -> dict[str, int]:
-    """A grouped split: each object in one of ``n_folds`` folds, shuffled with ``seed``."""
+def object_folds(object_ids: Sequence[str], n_folds: int, seed: int,
+                 twin_of: Mapping[str, str] | None = None) -> dict[str, int]:
+    """A grouped split: each object in one of ``n_folds`` folds, shuffled with ``seed``; an
+    object in ``twin_of`` goes with the object it maps to (its identical twin)."""
+    twin_of = twin_of or {}
     ids = sorted(set(object_ids))
-    if not 2 <= n_folds <= len(ids):
-        raise ValueError(f"need 2 <= n_folds <= {len(ids)} objects, got n_folds={n_folds}")
-    order = np.random.default_rng(seed).permutation(len(ids))
-    return {ids[i]: f for f, part in enumerate(np.array_split(order, n_folds)) for i in part}
+    groups = sorted({twin_of.get(i, i) for i in ids})
+    if not 2 <= n_folds <= len(groups):
+        raise ValueError(f"need 2 <= n_folds <= {len(groups)} objects, got n_folds={n_folds}")
+    order = np.random.default_rng(seed).permutation(len(groups))
+    fold_of = {groups[i]: f for f, part in enumerate(np.array_split(order, n_folds)) for i in part}
+    return {i: fold_of[twin_of.get(i, i)] for i in ids}
+
+
+def design_twins(census: pd.DataFrame, design: pd.DataFrame) -> dict[str, str]:
+    """Objects whose census rows the success model cannot tell apart (identical design rows,
+    class by class), each mapped to the first of them in id order: e.g. the red and the green
+    Oral-B toothbrush. `held_out_choices` keeps twins in one fold."""
+    first: dict[bytes, str] = {}
+    twins = {}
+    values = design.to_numpy(dtype=float)
+    for oid, rows in sorted(census.groupby("object_id", sort=False).indices.items()):
+        block = values[rows]
+        key = np.hstack([np.where(np.isnan(block), -1.0, block.round(9)), np.isnan(block)]).tobytes()
+        if first.setdefault(key, oid) != oid:
+            twins[oid] = first[key]
+    return twins
 
 
 def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int = 5, seed: int = 0,
@@ -118,7 +139,7 @@ def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int
     P(success) of every census row. ``design`` is `design_matrix` of ``census`` (same index)."""
     if not design.index.equals(census.index):
         raise ValueError("design must have the census's index (design_matrix(census, ...))")
-    fold = census["object_id"].map(object_folds(census["object_id"], n_folds, seed))
+    fold = census["object_id"].map(object_folds(census["object_id"], n_folds, seed, design_twins(census, design)))
     p_success = pd.Series(np.nan, index=census.index, name="p_success")
     for k in range(n_folds):
         train, test = (fold != k).to_numpy(), (fold == k).to_numpy()

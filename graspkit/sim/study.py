@@ -78,9 +78,12 @@ class HeldOutStrategy:
         self.all_model = default_model()  # first: a stale model stops here, before any fitting
         grid = network_grid(seed=0) if candidates is None else dict(candidates)
         data = training_set(kb, labels)
-        order = np.random.default_rng(seed).permutation(len(data.ids))
-        folds = np.array_split(order, k)
-        self.fold_of = {data.ids[i]: f for f, idx in enumerate(folds) for i in idx}
+        groups = data.groups  # an object and its identical-feature twin share a fold
+        unique = list(dict.fromkeys(groups))
+        order = np.random.default_rng(seed).permutation(len(unique))
+        fold_of_group = {unique[i]: f for f, part in enumerate(np.array_split(order, k)) for i in part}
+        self.fold_of = {oid: fold_of_group[g] for oid, g in zip(data.ids, groups)}
+        folds = [np.flatnonzero([fold_of_group[g] == f for g in groups]) for f in range(k)]
         self.models, self.chosen, self.train_ids = [], [], []
         for idx in folds:
             train = data.subset(np.setdiff1d(np.arange(len(data.ids)), idx))

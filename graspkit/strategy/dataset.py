@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..features import N_ENCODED, VOCABULARY, encode_frame
+from ..features import N_ENCODED, VOCABULARY, encode_frame, twin_groups
 from ..kb import load_kb
 from ..labels import counts as label_counts
 from ..labels import load_labels
@@ -76,6 +76,12 @@ class TrainingSet:
     def table3(self) -> np.ndarray:
         """Mask of the paper's Table III objects (lab trials, 9 per object)."""
         return np.array([s == TABLE3_SOURCE for s in self.sources], dtype=bool)
+
+    @property
+    def groups(self) -> np.ndarray:
+        """The unit of every held-out split (`graspkit.features.twin_groups`): the object, with
+        objects of identical features counted as one."""
+        return twin_groups(self.ids, self.encoded)
 
     @property
     def hash(self) -> str:
