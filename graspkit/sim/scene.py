@@ -15,7 +15,11 @@ Physical parameters (all SI unless the name says otherwise):
   07's class census 1.4x faster but held 17.1 % of its trials against 21.0 % (development run),
   the lost ones mostly dropped during the lift. The solver is pybullet's default (sequential
   impulse): its MLCP projected Gauss-Seidel (``constraintSolverType``) ran one trial 17.9x real
-  time against 12.0x but held 17.9 % of the census's trials against 21.0 % (development runs);
+  time against 12.0x but held 17.9 % of the census's trials against 21.0 % (development runs).
+  Letting the solver stop early (``solverResidualThreshold`` 1e-4 instead of pybullet's 1e-7)
+  ran one trial 1.2x faster but changed 1.0 % of the class census's outcomes and lowered its
+  ceiling from 139 to 136 of 218 objects (development run; the same census re-run unchanged on
+  another machine changed 0.2 %, see `graspkit.sim.trial` on determinism);
   gravity 9.81 m/s^2 (the lab used 10);
 - table: a static 0.8 x 0.8 x 0.04 m slab, lateral friction 1.0 (Bullet multiplies
   coefficients, so the object-table pair gets the object's coefficient);

@@ -17,7 +17,10 @@ error of the seed and the object (`TrialSpec.placement_error`; `TrialParams.posi
 `yaw_noise_rad`), which the plan ignores.
 
 State machine (sim time; the world is reset per trial, so a spec, its seed and object, gives
-bit-identical results):
+bit-identical results on one machine; across machines the last bits of floating-point results
+(numpy's and the engine's vectorised kernels depend on the CPU) can differ and a trial on the
+edge can flip: re-running notebook 07's census of 1658 trials on a second machine of the same
+kind changed 3 outcomes):
 
 1. settle: the object rests on the table (failure ``timeout`` if it never comes to rest);
 2. approach: the pre-shaped hand moves from the pre-grasp pose to the grasp pose (``timeout``
