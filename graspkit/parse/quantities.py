@@ -1,5 +1,6 @@
 """Domain tags on top of the Penn tags: numbers merged to one CD token with its value, units,
-ranges, "x"/"by" separators and dimension words.
+compound measures ("5 ft 3 in", "1 lb, 4 oz") folded into one number, ranges, "x"/"by"
+separators and dimension words.
 
 Tags added (Penn-compatible prefixes, so Algorithm 1's <NN.?> and <JJ.?> still match them):
 NNU length unit, NNM mass unit, NNV other measure (ml, fl oz, cm², mAh), XBY the "x" of
