@@ -70,6 +70,9 @@ def test_design_twins_are_objects_the_model_cannot_tell_apart():
     census = pd.DataFrame({"object_id": ["x", "x", "y", "y", "z", "z"], "grasp_class": ["rp.b", "rp.c"] * 3})
     design = pd.DataFrame({"a_cm": [5.0, 5.0, 5.0, 5.0, 5.0, 5.0], "prior": [0.2, 0.8, 0.2, 0.8, 0.3, 0.7]})
     assert selection.design_twins(census, design) == {"y": "x"}
+    # an object with fewer census rows is nobody's twin, even where its rows match
+    assert selection.design_twins(census.iloc[:5], design.iloc[:5]) == {"y": "x"}
+    assert selection.design_twins(census.iloc[[0, 2, 3]], design.iloc[[0, 2, 3]]) == {}
 
 
 def test_model_learns_which_class_holds_and_refuses_one_outcome(kb_rows):

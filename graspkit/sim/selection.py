@@ -27,6 +27,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import pandas as pd
 
+from ..features import twin_groups
 from ..taxonomy import CLASSES
 from .feasibility import CRITERIA
 from .objects import make_object
@@ -120,15 +121,12 @@ def design_twins(census: pd.DataFrame, design: pd.DataFrame) -> dict[str, str]:
     """Objects whose census rows the success model cannot tell apart (identical design rows,
     class by class), each mapped to the first of them in id order: e.g. the red and the green
     Oral-B toothbrush. `held_out_choices` keeps twins in one fold."""
-    first: dict[bytes, str] = {}
-    twins = {}
+    blocks = census.groupby("object_id").indices  # sorted by id; each object's rows in census order
     values = design.to_numpy(dtype=float)
-    for oid, rows in sorted(census.groupby("object_id", sort=False).indices.items()):
-        block = values[rows]
-        key = np.hstack([np.where(np.isnan(block), -1.0, block.round(9)), np.isnan(block)]).tobytes()
-        if first.setdefault(key, oid) != oid:
-            twins[oid] = first[key]
-    return twins
+    flat = [values[rows].ravel() for rows in blocks.values()]
+    width = max(map(len, flat))  # objects with fewer census rows are padded, and differ in their count
+    padded = np.vstack([np.concatenate([f, np.full(width - len(f), np.nan), [len(f)]]) for f in flat])
+    return {oid: twin for oid, twin in zip(blocks, twin_groups(blocks, padded)) if twin != oid}
 
 
 def held_out_choices(census: pd.DataFrame, design: pd.DataFrame, *, n_folds: int = 5, seed: int = 0,
