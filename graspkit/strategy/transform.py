@@ -11,8 +11,9 @@ followed by the 22 one-hot columns unchanged. Every column is then standardized 
 training mean and standard deviation, which are fitted once and stored with the model.
 
 A missing numeric feature (NaN in the encoding) takes the training median of its log, moved
-where needed to keep a >= b >= c around the stated dimensions; a missing categorical feature takes the training frequencies of its values, i.e. it looks like
-the average training object rather than like a category of its own. Acquired features (from
+where needed to keep a >= b >= c around the stated dimensions; a missing categorical feature
+takes the training frequencies of its values, i.e. it looks like the average training object
+rather than like a category of its own. Acquired features (from
 the knowledge base) are complete; this only matters for partial queries.
 """
 
