@@ -84,7 +84,8 @@ _WORDS = ["cm", "mm", "in", "inch", "ft", "'", '"', "x", "by", "kg", "g", "lb", 
           "fl", "plastic", "wooden", "not", "fragile", "ball", "cube", "made", "of", "weighs", "up", "capacity",
           "1/2", "½", "1,200", "15,5", "-3", "0", "1e9", "12-pack", "3-hole", "6-inch", "#", "3M", "G", "km",
           "light", "point", "hundred", "ø", "×", "\n", "quarter-inch", "''", "⁄", "2⁄3", "nought", "cm-12cm",
-          "ft3in", "5'2\"", "key", "cup", "bottle", "thickness"]
+          "ft3in", "5'2\"", "key", "cup", "bottle", "thickness", "1m20", "1m", "m", "M", "2x4", "500G", "COFFEE",
+          "remote", "black"]
 _TEXTS = st.one_of(
     st.text(),
     st.lists(st.one_of(st.sampled_from(_WORDS), st.integers(-10**6, 10**12).map(str),
@@ -390,3 +391,20 @@ def test_a_dimension_noun_before_or_after_its_measure(text):
 ])
 def test_a_measure_before_a_dimension_noun_names_that_dimension(text, dims):
     assert stated(text)[1] == dims
+
+
+@pytest.mark.parametrize("text, label, dims, warnings", [
+    # the unitless "2x4" borrows no feet from "8 ft"
+    ("a 2x4 board 8 ft long", "board", (pytest.approx(243.84), None, None, None),
+     ("ignored '2x4': a size without a unit",)),
+    # "G" in mixed case is no gram; in an all-caps text it is
+    ("A 64 G memory card", "memory card", (None, None, None, None), ()),
+    ("COFFEE BEANS 500G", "coffee beans", (None, None, None, 500.0), ()),
+    ("A remote, black plastic", "remote", (None, None, None, None), ()),
+    ("a 1m20 pole", "pole", (pytest.approx(120.0), None, None, None), ()),
+])
+def test_fixed_misreadings(text, label, dims, warnings):
+    r, got = stated(text)
+    assert (r.label, got, r.warnings) == (label, dims, warnings)
+    if "remote" in text:
+        assert r.stated.material == "plastic"

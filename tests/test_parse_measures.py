@@ -115,3 +115,14 @@ def test_compound_measures_with_and_or_a_comma():
 ])
 def test_a_hyphenated_range_with_units_on_both_sides_is_its_midpoint(text, quantity, value):
     assert values(text, quantity) == [pytest.approx(value)]
+
+
+def test_a_size_without_a_unit_borrows_none_from_another_measure():
+    """A unit is shared within one measure ("20 x 10 x 5 cm"), not lent by another ("8 ft")."""
+    ms, warnings = measures("a 2x4 board 8 ft long")
+    assert [(round(m.value, 2), m.dim) for m in ms] == [(243.84, "length")]
+    assert warnings == ["ignored '2x4': a size without a unit"]
+    assert values("a box 12 x 5 x 3, 2 kg, with a 4 cm handle") == [4.0]
+    # a unit that measures no number is a header the size may take, in its sentence or another
+    assert values("Size (cm): 12 x 5 x 3") == values("12 x 5 x 3. All sizes in cm.") == [12.0, 5.0, 3.0]
+    assert values("20 x 10 x 5 cm, a 2 m cord") == [20.0, 10.0, 5.0, 200.0]

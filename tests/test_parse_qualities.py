@@ -27,6 +27,7 @@ def q(text):
     ("A hammer with a rubber grip", "hammer"),  # a part after the object does not replace it
     ("a piece of wood", None),  # a piece and a material alone still name nothing
     ("Weight: 2 kg", None),
+    ("A remote, black plastic", "remote"),  # the head before the comma, not "black plastic"
 ])
 def test_label(text, label):
     assert q(text).label == label
@@ -46,6 +47,7 @@ def test_label(text, label):
     ("a sheet of sandpaper", "paper"),
     ("it is not glass", None),
     ("a red ball", None),
+    ("A remote, black plastic", "plastic"),
 ])
 def test_material(text, material):
     assert q(text).material == material

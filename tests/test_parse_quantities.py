@@ -130,3 +130,38 @@ def test_a_digit_glued_after_a_length_unit_is_its_power(text):
 def test_a_measure_at_the_end_before_a_separator_is_read_alone(text):
     out = tagged(text)
     assert out[0][1] == "CD" and out[1][1] in ("NNU", "NNM")
+
+
+@pytest.mark.parametrize("text, value", [("1m20", 1.2), ("1m05", 1.05), ("2m50 pole", 2.5)])
+def test_centimetres_written_after_the_metre_symbol_are_part_of_it(text, value):
+    """The European "1m20" (1.20 m): the "cm" of "1 m 20 cm" left out, as the inch mark of "5'2"."""
+    out = tagged(text)
+    assert out[0][1] == "CD" and out[0][2] == pytest.approx(value) and out[1][1] == "NNU"
+    assert [tag for _, tag, _ in out].count("CD") == 1
+
+
+@pytest.mark.parametrize("text, cds", [
+    ("1 m 20", 2),  # spaced from its number, the metre is no "1m20"
+    ("1m5", 2), ("1m 150", 2),  # the centimetres are two digits
+    ("1m20 g", 2), ("1m 20 kg", 2),  # 20 has a unit of its own
+    ("1m 20", 2), ("5m 60 LEDs", 2),  # spaced, the number may count something
+    ("1.5m20", 2),
+])
+def test_a_number_after_a_metre_that_is_no_centimetres_stays_apart(text, cds):
+    assert [tag for _, tag, _ in tagged(text)].count("CD") == cds
+
+
+def annotated(text, all_caps=None):
+    sent = tokenize(text)[0]
+    tag_sentence(sent)
+    return [(t.text, t.tag) for t in annotate(sent, all_caps)]
+
+
+@pytest.mark.parametrize("text, all_caps, tag", [
+    ("A 64 G memory card", None, "NNV"),  # mixed case: "G" is no gram (the symbol is g)
+    ("COFFEE BEANS 500G", None, "NNM"), ("COFFEE BEANS 500 G", None, "NNM"),  # all caps: it is
+    ("WEIGHT 400 G", False, "NNV"),  # the text decides when it is given (an all-caps header in mixed text)
+    ("a 2 M cable", None, "NNV"), ("A 1.5 M CABLE", None, "NNU"),  # "M" likewise
+])
+def test_an_upper_case_g_or_m_is_a_unit_only_in_an_all_caps_text(text, all_caps, tag):
+    assert [t for w, t in annotated(text, all_caps) if w in ("G", "M")] == [tag]

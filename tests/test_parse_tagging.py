@@ -4,6 +4,7 @@ import os
 import subprocess
 import sys
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -80,7 +81,7 @@ def test_no_nltk_data_needed(tmp_path):
 
 
 _SOUP = ["15", "cm", "15cm", "x8x2", "6-inch", "3-hole", "-5", "5'", '3"', "approx.", "in.", "1½", "1,200", ".",
-         ";", "\n", " ", "  ", "It", "is", "can", "e.g.", "2.5e1", "über", "😀", "—", "(", ")"]
+         ";", "\n", " ", "  ", "It", "is", "can", "e.g.", "2.5e1", "über", "😀", "—", "(", ")", "1m20", "2x4", "500G"]
 
 
 @settings(max_examples=200, deadline=None)
@@ -147,3 +148,17 @@ def test_a_word_read_as_an_adjective_or_verb_that_ends_a_noun_phrase_is_a_noun()
     assert tags("a shiny, smooth ball")["shiny"] == "JJ" and tags("the man saw a bird")["saw"] == "VBD"
     assert tags("a whopping 5 kg dumbbell")["whopping"] == "JJ" and tags("an orange ball")["orange"] == "JJ"
     assert tags("an extra 5 cm of cord")["extra"] == "JJ" and tags("a remote 20 cm")["remote"] == "NN"
+
+
+@pytest.mark.parametrize("text", ["A remote, black plastic", "a remote, black plastic, 20 cm long",
+                                  "A remote, matte black and silver", "a key, shiny brass"])
+def test_a_misread_head_before_a_comma_and_its_material_is_a_noun(text):
+    """After the comma, adjectives ending in a material describe the word before it: it is the
+    head, not the first adjective of a list ("a shiny, smooth ball", "a cordless, rechargeable drill")."""
+    first = text.split(",")[0].split()[-1]
+    assert tags(text)[first] == "NN"
+
+
+@pytest.mark.parametrize("text", ["a cordless, rechargeable drill", "A cordless, black plastic drill"])
+def test_a_list_of_adjectives_before_a_comma_stays_one(text):
+    assert tags(text)["cordless"] == "JJ"

@@ -39,9 +39,10 @@ def prepare(text: str) -> list:
     """Algorithm 1's first steps on each sentence: tokenize, POS-tag, number and unit
     annotation, stop-word marking (the input of the measure and quality readers)."""
     sentences = []
+    all_caps = text.isupper()  # "COFFEE BEANS 500G": "G" is the gram there only (quantities._unit_of)
     for sentence in tokenize(text):
         tag_sentence(sentence)
-        sentence = annotate(sentence)
+        sentence = annotate(sentence, all_caps)
         mark_stop_words(sentence)
         sentences.append(sentence)
     return sentences

@@ -56,17 +56,23 @@ class _Reader:
         self.warnings: list[str] = []
         self.measures: list[Measure] = []
         self._group = 0
-        self._units: list[Token] | None = None  # all length units of the text, when first needed
+        #: all length units of the text, each with whether it measures a number, when first needed
+        self._units: list[tuple[Token, bool]] | None = None
         self._consumed: set[int] = set()  # id() of the tokens inside a quantitative chunk
 
     # -- units ---------------------------------------------------------------------------------
-    def _inherited_unit(self, tokens: list[Token], at: int) -> Token | None:
-        """Nearest length unit: first in the same sentence, then anywhere in the text."""
-        here = [t for t in tokens if t.tag == "NNU"]
+    def _inherited_unit(self, tokens: list[Token], at: int, free: bool = False) -> Token | None:
+        """Nearest length unit: first in the same sentence, then anywhere in the text.
+
+        free: only a unit that measures no number of its own, a header such as "(cm)" or "all
+        sizes in cm": "20 x 10 x 5 cm" shares its unit, but "a 2x4 board 8 ft long" does not
+        lend the feet of "8 ft" to "2x4", another measure."""
+        here = [t for k, t in enumerate(tokens) if t.tag == "NNU" and not (free and _measures_a_number(tokens, k))]
         pos = tokens[at].start
         if not here and self._units is None:
-            self._units = [t for s in self.sentences for t in s if t.tag == "NNU"]
-        pool = here or self._units
+            self._units = [(t, _measures_a_number(s, k)) for s in self.sentences for k, t in enumerate(s)
+                           if t.tag == "NNU"]
+        pool = here or [t for t, measuring in self._units if not (free and measuring)]
         return min(pool, key=lambda t: abs(t.start - pos)) if pool else None
 
     def _add(self, quantity: str, value: float, dim: str | None, group: int, toks: list[Token]) -> None:
@@ -116,7 +122,7 @@ class _Reader:
                 continue
             i = p
             later = [tokens[q.leaves()[-1]] for q in parts[k + 1:] if type(q) is Chunk]
-            unit = later[0] if later else (units[-1] if units else self._inherited_unit(tokens, i))
+            unit = later[0] if later else (units[-1] if units else self._inherited_unit(tokens, i, free=True))
             if unit is None or unit.unit != "length":
                 unitless.append(tokens[i].text)
                 continue
@@ -185,6 +191,11 @@ class _Reader:
                     self.warnings.append(f"ignored {self.text[tok.start:nxt.end]!r}: "
                                          f"{'an unreadable number' if tok.value is None else 'a measure'}"
                                          " that fits no size or mass")
+
+
+def _measures_a_number(tokens: list[Token], k: int) -> bool:
+    """Whether the unit tokens[k] is a number's, as in "8 ft" (not a header: "(cm)", "in cm")."""
+    return k > 0 and tokens[k - 1].tag == "CD"
 
 
 def _is_capacity(tokens: list[Token], first: int, last: int) -> bool:

@@ -46,17 +46,18 @@ def _in_unit_compound(toks: list[Token], k: int) -> bool:
     return (toks[k].lower, nxt.lemma) in UNIT_COMPOUNDS or (toks[k].lower, nxt.lower) in UNIT_COMPOUNDS
 
 
-def _unit_of(tok: Token, prev: Token | None, nxt: Token | None) -> tuple[str, float] | None:
+def _unit_of(tok: Token, prev: Token | None, nxt: Token | None, all_caps: bool) -> tuple[str, float] | None:
     after_number = prev is not None and prev.tag == "CD"
     if tok.text in _QUOTES:
         return unit_factor(tok.lower) if tok.lower in ("inch", "foot", "pound") else None
     if tok.lower in ("in", "in.", "m", "g"):
         if not after_number:
             return None
-        if tok.text in ("M", "G") and tok.start == prev.end:
-            return None  # "3M", "5G": a brand or a network, not 3 metres
         if tok.text in ("M", "G"):
-            return unit_factor(tok.lower)  # "400 G" in an all-caps text
+            # the symbols are m and g; "M" and "G" are units only where the case says nothing,
+            # in an all-caps text ("COFFEE BEANS 500G", "1.5 M LONG"), which reads as its lower
+            # case would; elsewhere "64 G", "3M", "5G" are no metres or grams
+            return unit_factor(tok.lower) if all_caps else None
         if tok.lower.startswith("in") and nxt is not None and (
                 nxt.lower in _IN_IS_PREPOSITION_BEFORE or nxt.tag == "CD" or number_value(nxt.lower) is not None):
             return None
@@ -109,8 +110,11 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
     return out
 
 
-def tag_units(toks: list[Token]) -> None:
-    """Mark unit words (NNU/NNM/NNV) and fold "and a half" into the preceding measure."""
+def tag_units(toks: list[Token], all_caps: bool | None = None) -> None:
+    """Mark unit words (NNU/NNM/NNV) and fold "and a half" into the preceding measure.
+
+    all_caps: whether the text has no lower-case letter (see `_unit_of`); None: whether this
+    sentence has none."""
     n = len(toks)
     has_and = False
     for i, tok in enumerate(toks):
@@ -121,7 +125,9 @@ def tag_units(toks: list[Token]) -> None:
             continue
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
-        u = _unit_of(tok, prev, nxt)
+        if all_caps is None and tok.text in ("M", "G"):  # only these need it: decided once, when met
+            all_caps = " ".join([t.text for t in toks]).isupper()
+        u = _unit_of(tok, prev, nxt, bool(all_caps))
         if u is not None and _in_unit_compound(toks, i):
             continue  # "a foot pump": no unit, none to lend to "30 long" either
         if u is not None:
@@ -132,8 +138,9 @@ def tag_units(toks: list[Token]) -> None:
             elif _is_power(tok, nxt, toks[i + 2] if i + 2 < n else None):
                 tok.tag, tok.unit = "NNV", "other"  # cm², cm3
                 nxt.tag, nxt.value = "SYM", None
-        elif prev is not None and prev.tag == "CD" and tok.lower in OTHER_UNITS:
-            tok.tag, tok.unit = "NNV", "other"
+        elif prev is not None and prev.tag == "CD" and (
+                tok.lower in OTHER_UNITS or tok.text in ("M", "G") and tok.start > prev.end):
+            tok.tag, tok.unit = "NNV", "other"  # also "64 G" (of storage) in a mixed-case text
     # "an inch and a half", "a pound and a quarter" ("a half" is already one CD token); only
     # positions two before an "and" can match, and nothing here changes a token's lower form
     for i in [k - 2 for k in range(2, n - 1) if toks[k].lower == "and"] if has_and else ():
@@ -192,8 +199,12 @@ def merge_compounds(toks: list[Token]) -> list[Token]:
                 out.append(unit)
                 i = k + 2
                 continue
-            if not separated and _inches_after_foot_mark(unit, toks[k], toks[k + 1] if k + 1 < n else None):
-                tok.value += toks[k].value / 12  # "5'2": the inch mark left out
+            # not separated, the smaller unit may be left out: "5'2" (inches), "1m20" (centimetres)
+            after = toks[k + 1] if k + 1 < n else None
+            per = None if separated else 12 if _inches_after_foot_mark(unit, toks[k], after) else \
+                100 if _centimetres_after_metre(tok, unit, toks[k], after) else None
+            if per is not None:
+                tok.value += toks[k].value / per
                 unit.end = toks[k].end
                 out.append(unit)
                 i = k + 1
@@ -207,6 +218,15 @@ def _inches_after_foot_mark(unit: Token, nxt: Token, after: Token | None) -> boo
     return (unit.text in _QUOTES and unit.lower == "foot" and nxt.tag == "CD" and nxt.start == unit.end
             and nxt.value is not None and nxt.value == int(nxt.value) and 0 <= nxt.value < 12
             and (after is None or after.tag not in ("NNU", "NNM")))
+
+
+def _centimetres_after_metre(number: Token, unit: Token, nxt: Token, after: Token | None) -> bool:
+    """"1m20": whole metres glued to "m" glued to two digits of centimetres with no unit of their
+    own (the European way of writing 1.20 m). Spaced ("1m 20") it is left alone: the number may
+    count something ("a 5m 60 LED strip")."""
+    return (unit.text == "m" and unit.start == number.end and nxt.start == unit.end
+            and number.value == int(number.value) and nxt.tag == "CD" and len(nxt.text) == 2
+            and nxt.text.isdigit() and (after is None or after.tag not in ("NNU", "NNM")))
 
 
 def merge_ranges(toks: list[Token]) -> list[Token]:
@@ -294,10 +314,11 @@ def tag_measure_words(toks: list[Token]) -> None:
             tok.tag = "EQ"
 
 
-def annotate(toks: list[Token]) -> list[Token]:
-    """All domain tagging of one (POS-tagged) sentence, in order."""
+def annotate(toks: list[Token], all_caps: bool | None = None) -> list[Token]:
+    """All domain tagging of one (POS-tagged) sentence, in order. all_caps: whether the whole
+    text is in capitals (`str.isupper`); None: whether this sentence is."""
     toks = merge_numbers(toks)
-    tag_units(toks)
+    tag_units(toks, all_caps)
     toks = merge_compounds(toks)
     toks = merge_ranges(toks)
     tag_measure_words(toks)

@@ -18,6 +18,7 @@ from .lexicon import (
     FRAGILITY,
     HEAVY_WORDS,
     LIGHT_WORDS,
+    MATERIALS,
     RIGIDITY,
     SHAPE,
     SOFTENERS,
@@ -299,13 +300,25 @@ def _heads_noun_phrase(tokens: list[Token], i: int) -> bool:
     if nxt.tag in _AFTER_PHRASE_TAGS or nxt.text in _AFTER_PHRASE_MARKS:
         return True
     if nxt.text == ",":
-        return i + 2 == n or tokens[i + 2].tag not in _LIST_GOES_ON_TAGS
+        return i + 2 == n or tokens[i + 2].tag not in _LIST_GOES_ON_TAGS or _names_material(tokens, i + 2)
     # "a key 5 cm long", "a remote 20 cm": the head's size; not "a whopping 5 kg dumbbell", "an
     # extra 5 cm of cord", where the measure and the word before it modify what follows
     if nxt.tag != "CD" or i + 2 == n or unit_factor(tokens[i + 2].text) is None:
         return False
     return i + 3 == n or tokens[i + 3].lower in DIM_AFTER or tokens[i + 3].text in _AFTER_PHRASE_MARKS \
         or tokens[i + 3].text == ","
+
+
+def _names_material(tokens: list[Token], k: int) -> bool:
+    """Whether the words from tokens[k] on are adjectives ending in a material noun: "(a remote,)
+    black plastic", which describes the thing before the comma, not another noun of a list of
+    adjectives ("a shiny, smooth ball")."""
+    head = None  # the phrase's last noun
+    while k < len(tokens) and (tokens[k].tag in _LIST_GOES_ON_TAGS or tokens[k].tag.startswith("NN")):
+        if tokens[k].tag.startswith("NN"):
+            head = tokens[k]
+        k += 1
+    return head is not None and head.lower in MATERIALS
 
 
 def mark_stop_words(tokens: list[Token]) -> None:
