@@ -19,6 +19,8 @@ BUILD_DIR = REPO_ROOT / "build" / "notebooks"
 QUICK_FIGURES_DIR = REPO_ROOT / "build" / "figures"
 KERNEL_NAME = "graspkit"
 CELL_TIMEOUT_S = 900
+#: A full run's longest cell (notebook 07's class census) takes 13-17 min on a 2-core machine.
+FULL_CELL_TIMEOUT_S = 2400
 
 
 def notebooks() -> list[Path]:
@@ -54,7 +56,8 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     for path in chosen:
         print(f"running {path.name} (QUICK={not args.full})", flush=True)
-        run_notebook(path, quick=not args.full, figures_dir=FIGURES_DIR if args.full else QUICK_FIGURES_DIR)
+        run_notebook(path, quick=not args.full, figures_dir=FIGURES_DIR if args.full else QUICK_FIGURES_DIR,
+                     timeout_s=FULL_CELL_TIMEOUT_S if args.full else CELL_TIMEOUT_S)
     return 0
 
 

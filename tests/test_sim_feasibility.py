@@ -72,3 +72,10 @@ def test_an_unexpected_error_is_a_verdict_not_a_crash(monkeypatch):
     check = check_grasp(CALCULATOR, "rp.c")
     assert not check.feasible and not check.planned
     assert "internal error: RuntimeError: a bug in the planner" in check.reason
+
+
+def test_the_check_says_when_a_pinch_lets_the_wrist_follow_the_table():
+    cassette = dict(a_cm=8.5, b_cm=5.0, c_cm=1.0, mass_g=55.0, shape="flat", material="plastic", texture="smooth")
+    thin, block = check_grasp(cassette, "rp.b"), check_grasp(CALCULATOR, "rp.b")
+    assert thin.follows_table and thin.as_row()["follows_table"] and thin.failed == ()
+    assert not block.follows_table and not block.as_row()["follows_table"]

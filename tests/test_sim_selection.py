@@ -40,13 +40,14 @@ def uniform_prior(_oid: str) -> np.ndarray:
 
 def test_design_row_encodes_the_check_and_the_object(kb_rows):
     feats = dict(kb_rows.iloc[0])
-    planned = GraspCheck("rp.b", False, "why", 3.0, ("why",), ("tips_miss",), 0.8, 1.5).as_row()
+    planned = GraspCheck("rp.b", False, "why", 3.0, ("why",), ("tips_miss",), 0.8, 1.5, True).as_row()
     row = selection.design_row(feats, "rp.b", planned, 0.4)
     assert set(row) == set(selection.FEATURE_COLUMNS)
     assert row["is_rp.b"] == 1.0 and sum(row[f"is_{c}"] for c in CLASSES) == 1.0
     assert row["prior"] == 0.4 and row["planned"] == 1.0 and row["failed_criteria"] == 1.0
     assert row["fails_tips_miss"] == 1.0 and sum(row[f"fails_{c}"] for c in CRITERIA) == 1.0
     assert row["log_carry_ratio"] == pytest.approx(np.log(0.8)) and row["raise_excess_cm"] == 1.5
+    assert row["follows_table"] == 1.0
     assert row["c_cm"] <= row["b_cm"] <= row["a_cm"]
     unplanned = selection.design_row(feats, "wt.c", GraspCheck("wt.c", False, "too wide").as_row(), 0.1)
     assert unplanned["planned"] == 0.0 and unplanned["failed_criteria"] == -1.0 and np.isnan(unplanned["log_carry_ratio"])

@@ -173,14 +173,17 @@ def test_a_seed_must_be_a_whole_number_from_zero(seed):
 
 
 def test_a_knife_edge_is_held_by_the_head_on_pinch_and_not_by_the_curl_arcs(monkeypatch):
-    """The fork (c = 1.4 cm, narrower than a pad) pinched across c: the pads' curl arcs land on
-    its edge and it slips out during the lift; the head-on finish holds it."""
+    """The fork (c = 1.4 cm, narrower than a pad) pinched across c: with the wrist fixed, the
+    pads' curl arcs land on its edge and it slips out during the lift; the head-on finish holds
+    it. (Without the head-on finish the plan fails the check and the wrist would follow the
+    table instead, `graspkit.sim.follow`: kept out here.)"""
     from graspkit.kb import load_kb
-    from graspkit.sim import ar10
+    from graspkit.sim import ar10, planning
 
     row = load_kb().set_index("id").loc["ycb-030-fork"]
     spec = TrialSpec.from_features("ycb-030-fork", row, "rp.c", seed=0, keep_trace=False)
     held = run_trial(spec)
     assert held.outcome == "success", held.detail
     monkeypatch.setattr(ar10, "HEAD_ON", False)
+    monkeypatch.setattr(planning, "plan_following", lambda *args: None)
     assert run_trial(spec).outcome == "drop"

@@ -74,7 +74,8 @@ class GraspCheck:
     (``planned`` False: the hand cannot size it, or no approach exists). ``failed``: the same
     criteria by their `CRITERIA` names. ``carry_ratio``: the mass a pinch's squeeze carries with
     the safety margin over the object's mass (>= 1 passes). ``raise_excess_cm``: how much more
-    than the tolerance the hand must be raised for the closure to clear the table."""
+    than the tolerance the hand must be raised for the closure to clear the table.
+    ``follows_table``: the plan lets the wrist sink as the fingers close (`graspkit.sim.follow`)."""
 
     grasp_class: str
     feasible: bool
@@ -84,6 +85,7 @@ class GraspCheck:
     failed: tuple[str, ...] = ()
     carry_ratio: float | None = None
     raise_excess_cm: float = 0.0
+    follows_table: bool = False
 
     @property
     def planned(self) -> bool:
@@ -96,7 +98,8 @@ class GraspCheck:
         return {"feasible": self.feasible, "planned": self.planned,
                 "failed_criteria": len(self.failures) if self.planned else None,
                 **{f"fails_{name}": name in self.failed for name in CRITERIA},
-                "carry_ratio": self.carry_ratio, "raise_excess_cm": self.raise_excess_cm, "reason": self.reason}
+                "carry_ratio": self.carry_ratio, "raise_excess_cm": self.raise_excess_cm,
+                "follows_table": self.follows_table, "reason": self.reason}
 
 
 def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Closure, gc: GraspClass,
@@ -181,7 +184,7 @@ def _check(features: Mapping[str, Any], grasp_class: str, plan_dims_cm: tuple[fl
         p.disconnect(physicsClientId=cid)
     return GraspCheck(grasp_class, not failed, "; ".join(why for _, why in failed), grip,
                       tuple(why for _, why in failed), tuple(name for name, _ in failed), carry,
-                      max(0.0, grasp.raise_excess_m) * 100)
+                      max(0.0, grasp.raise_excess_m) * 100, grasp.wrist_z_m is not None)
 
 
 def first_feasible(classes_in_order: Iterable[str], features: Mapping[str, Any], *,

@@ -29,7 +29,9 @@ the best combination, comparing in order:
    opposing contacts' centroid lies inside both friction cones, else the squeeze turns the
    object out of the grip (two pads offset along a handle, the lateral pinch's usual failure);
 4. the closure (each finger up to its contact) sweeps no deeper than `RAISE_TOLERANCE_M` into
-   the table (else the hand is raised by what is missing, and the contacts re-predicted);
+   the table (else the hand is raised by what is missing, and the contacts re-predicted; a
+   precision plan that still fails 1-4 may be replaced by one whose wrist follows the table
+   as the fingers close, `graspkit.sim.follow`, when that one is predicted to hold);
 5. a lower object centre (a larger face down), then a precision grip `LOW_GRIP` below the
    object's centre over one at its centre, then better aligned contact normals, then a higher
    wrist.
@@ -122,13 +124,23 @@ class PlanScore(NamedTuple):
 @dataclass(frozen=True, eq=False)
 class GraspPlan:
     """The chosen presentation: object orientation (xyzw, world), wrist plan, pre-shape alpha,
-    the lowest hand point over the closure before raising [m], and the score it won with."""
+    the lowest hand point over the closure before raising [m], and the score it won with. A
+    table-following plan (`graspkit.sim.follow`) also gives the wrist's world height [m] at each
+    closure completion of ``alphas``; None: the wrist stays at its grasp pose while closing."""
 
     object_orientation_xyzw: np.ndarray
     wrist: WristPlan
     pre_alpha: float
     lowest_m: float
     score: PlanScore
+    wrist_z_m: tuple[float, ...] | None = None
+    alphas: tuple[float, ...] | None = None
+
+    def wrist_z_at(self, alpha: float) -> float:
+        """The wrist's height [m] at closure completion ``alpha`` (the grasp pose's if fixed)."""
+        if self.wrist_z_m is None:
+            return float(self.wrist.grasp_position_m[2])
+        return float(np.interp(alpha, self.alphas, self.wrist_z_m))
 
     @property
     def raise_excess_m(self) -> float:

@@ -10,6 +10,7 @@ import pybullet as p
 from ..taxonomy import GraspClass
 from . import approach as ap
 from .approach import AXES
+from .follow import plan_following
 from .hands import Closure, LoadedHand, SimHand
 from .objects import InvalidObjectError, SimObject, make_object
 from .placement import ClosureSamples, GraspPlan, HandGeometry, plan_grasp
@@ -30,9 +31,11 @@ def base_frame(client: int, body: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def plan_approach(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, loaded: LoadedHand,
-                  closure: Closure) -> GraspPlan:
+                  closure: Closure, *, follow: bool = True) -> GraspPlan:
     """The presentation, wrist plan and pre-shape from what the robot believes: the planning
-    dimensions and the object's nominal place (the table origin, no yaw)."""
+    dimensions and the object's nominal place (the table origin, no yaw). ``follow``: a
+    precision plan that fails a criterion with the wrist fixed may be replaced by a
+    table-following one predicted to hold (`graspkit.sim.follow`)."""
     body = loaded.body_id
     # hand geometry is given in the URDF base link frame; pybullet's base frame is the inertial one
     inertial_pos, inertial_orn = p.getDynamicsInfo(body, -1, physicsClientId=cid)[3:5]
@@ -44,7 +47,12 @@ def plan_approach(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, load
         raise PlanFailure(f"cannot plan the approach: {exc}") from None
     geo = HandGeometry(g=g, u=u, palm_point=in_rot.T @ (np.array(hand.palm_point_m) - np.array(inertial_pos)),
                        palm_normal=in_rot.T @ np.array(hand.palm_normal))
-    plan = plan_grasp(gc, believed, geo, closure_samples(cid, loaded, closure))
+    samples = closure_samples(cid, loaded, closure)
+    plan = plan_grasp(gc, believed, geo, samples)
+    if follow and plan.score[:4] != (True, True, True, 0.0):  # the fixed wrist fails a criterion
+        following = plan_following(gc, believed, geo, samples)
+        if following is not None and following.score > plan.score:
+            return following
     if plan.lowest_m < ap.TABLE_CLEARANCE_M:  # keep every pose of the closure clear of the table
         plan = GraspPlan(plan.object_orientation_xyzw, ap.raised(plan.wrist, ap.TABLE_CLEARANCE_M - plan.lowest_m),
                          plan.pre_alpha, plan.lowest_m, plan.score)
@@ -140,5 +148,6 @@ def describe(grasp: GraspPlan, raise_m: float) -> str:
     clear, level, reach = grasp.score.clear, grasp.score.level, grasp.score.holds
     flags = [n for n, ok in (("pre-shape touches", not clear), ("closure axis not level", not level),
                               ("fingertips miss", not reach), ("blocked way in", not grasp.wrist.clear_path)) if ok]
+    how = "the wrist following the table" if grasp.wrist_z_m is not None else f"raised {raise_m * 100:.1f} cm"
     return (f"{'+-'[int(up[k] < 0)]}{AXES[k]} up, from {side}, pre-shape alpha {grasp.pre_alpha:.1f}, "
-            f"raised {raise_m * 100:.1f} cm" + (f" ({', '.join(flags)})" if flags else ""))
+            f"{how}" + (f" ({', '.join(flags)})" if flags else ""))

@@ -36,7 +36,8 @@ from .records import TrialSpec
 KINDS = ("box", "cylinder", "sphere")
 FEATURE_COLUMNS = (
     *(f"is_{c}" for c in CLASSES), "prior", "planned", "failed_criteria", *(f"fails_{c}" for c in CRITERIA),
-    "log_carry_ratio", "raise_excess_cm", "a_cm", "b_cm", "c_cm", "log_mass_g", "friction", *(f"is_{k}" for k in KINDS),
+    "log_carry_ratio", "raise_excess_cm", "follows_table", "a_cm", "b_cm", "c_cm", "log_mass_g", "friction",
+    *(f"is_{k}" for k in KINDS),
 )
 
 
@@ -53,6 +54,7 @@ def design_row(features: Mapping[str, Any], grasp_class: str, check: Mapping[str
                # NaN: no squeeze to rate (a wrap, or not planned); a zero squeeze is log(1e-6), not NaN
                log_carry_ratio=float(np.log(max(carry, 1e-6))) if carry is not None else np.nan,
                raise_excess_cm=float(check["raise_excess_cm"]),
+               follows_table=float(bool(check["follows_table"])),
                a_cm=float(obj.dims_cm[0]), b_cm=float(obj.dims_cm[1]), c_cm=float(obj.dims_cm[2]),
                log_mass_g=float(np.log(obj.mass_g)), friction=float(obj.lateral_friction),
                **{f"is_{k}": float(obj.kind == k) for k in KINDS})

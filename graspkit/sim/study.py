@@ -235,7 +235,7 @@ def class_census(kb_rows: pd.DataFrame, object_ids: Sequence[str], *, classes: S
     trial with the seed. One row per (object, class): ``feasible``, ``planned`` (False: the hand
     cannot size the class or no approach exists), ``failed_criteria`` (how many of the check's
     criteria the plan fails; <NA> when not planned), one ``fails_<criterion>`` flag per
-    `feasibility.CRITERIA`, ``carry_ratio``, ``raise_excess_cm`` (`GraspCheck`), ``reason``,
+    `feasibility.CRITERIA`, ``carry_ratio``, ``raise_excess_cm``, ``follows_table`` (`GraspCheck`), ``reason``,
     ``outcome``, ``success``.
 
     What class choice alone can reach: an object some class holds in the trial bounds any rule

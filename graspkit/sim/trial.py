@@ -52,6 +52,7 @@ from . import approach as ap
 from .hands import Closure, PlanningError, SimHand, get_hand
 from .motion import ObserverError, TrialFailure, TrialRun
 from .objects import InvalidObjectError, make_object
+from .placement import GraspPlan
 from .planning import PlanFailure, base_frame, describe, plan_approach, plan_dims, yaw_quat
 from .records import PHASES, TrialOutcome, TrialSpec
 from .scene import PhysicsParams, Scene
@@ -82,12 +83,13 @@ def _execute(scene: Scene, spec: TrialSpec, hand: SimHand, closure: Closure, inf
     plan = grasp.wrist
     _settle(run, plan.pregrasp_position_m)
     _approach(run, plan.pregrasp_position_m, plan.grasp_position_m)
-    _close(run, info)
+    _close(run, info, grasp)
     _squeeze(run, info)
-    result = _lift_and_hold(run, plan.grasp_position_m, info)
+    # the grasp pose, or where a table-following closure ended
+    closed_at = plan.grasp_position_m if grasp.wrist_z_m is None else run.wrist.copy()
+    result = _lift_and_hold(run, closed_at, info)
     if spec.params.place and result["outcome"] == "success":
-        _place_and_release(run, plan.grasp_position_m + np.array([0.0, 0.0, spec.params.lift_m]),
-                           plan.grasp_position_m)
+        _place_and_release(run, closed_at + np.array([0.0, 0.0, spec.params.lift_m]), closed_at)
     return TrialOutcome(spec=spec, sim_time_s=run.steps * scene.physics.time_step_s, trace=run.trace(),
                         approach=info["approach"], grasp_angles_rad=info["grasp_angles_rad"],
                         object_in_hand=info["object_in_hand"], **result)
@@ -147,9 +149,10 @@ def _approach(run: TrialRun, pregrasp: np.ndarray, grasp: np.ndarray) -> None:
         raise TrialFailure("timeout", f"the wrist could not reach the grasp pose ({run.wrist_error() * 100:.1f} cm off)")
 
 
-def _close(run: TrialRun, info: dict) -> None:
+def _close(run: TrialRun, info: dict, grasp: GraspPlan) -> None:
     """3. Each moving finger follows alpha(t) until its fingertip FSR reads the threshold (then
-    it presses on by squeeze_alpha), or to the end of its path."""
+    it presses on by squeeze_alpha), or to the end of its path. A table-following plan moves the
+    wrist to its planned height for the furthest finger's completion (`GraspPlan.wrist_z_at`)."""
     prm, closure, cid = run.prm, run.closure, run.cid
     run.phase = 2
     moving = [f for f in run.hand.fingers if f in (closure.moving_fingers or closure.active_fingers)]
@@ -164,6 +167,9 @@ def _close(run: TrialRun, info: dict) -> None:
                 else:
                     run.alpha[f] = min(end_alpha, run.alpha[f] + d_alpha)
         run.command_fingers(squeeze=True)
+        if grasp.wrist_z_m is not None:
+            lead = max(run.alpha[f] for f in moving)
+            run.move_wrist(np.array([*run.wrist[:2], grasp.wrist_z_at(lead)]))
     alpha_stop = float(np.mean([run.alpha[f] for f in moving])) if moving else 0.0
     opposing = [f for f in closure.active_fingers if f != "thumb"]
     names = _link_names(cid, run.loaded.body_id)
