@@ -24,10 +24,8 @@ import numpy as np
 from ..taxonomy import GraspClass
 from .approach import (
     AXES,
-    ORIENTATIONS,
     PRESENTATION,
     TABLE_CLEARANCE_M,
-    extent_along,
     min_gap,
     quat_from_matrix,
     way_in,
@@ -36,14 +34,13 @@ from .objects import SimObject
 from .placement import (
     PRESHAPE_ALPHAS,
     PRESHAPE_GAP_M,
-    STABLE_RATIO,
     ClosureSamples,
     GraspPlan,
     HandGeometry,
     PlanScore,
-    _base_width,
     _contacts,
     _in_hand,
+    resting_orientations,
 )
 
 
@@ -62,9 +59,8 @@ def plan_following(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: C
     if pres.palm:
         return None
     j_close = AXES.index(pres.closes)
-    rots = np.array(ORIENTATIONS)
-    heights = np.array([extent_along(obj, r, np.array([0.0, 0.0, -1.0])) for r in rots])
-    keep = (np.array([_base_width(obj, r) for r in rots]) >= STABLE_RATIO * 2 * heights) & (np.abs(rots[:, 2, j_close]) < 0.5)
+    rots, heights = resting_orientations(obj)
+    keep = np.abs(rots[:, 2, j_close]) < 0.5  # level closure axis
     up = np.array([0.0, 0.0, 1.0])
     candidates = []  # (placement centre per sample (A, 3), rot_oh, r, wrist z per sample, contacts)
     for centre, rot_oh in _in_hand(gc, obj, geo):

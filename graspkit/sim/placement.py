@@ -269,14 +269,19 @@ def _antipodal(p1: np.ndarray, n1: np.ndarray, p2: np.ndarray, n2: np.ndarray, c
     return bool(-n1 @ line >= cos_cone and n2 @ line >= cos_cone)
 
 
+def resting_orientations(obj: SimObject) -> tuple[np.ndarray, np.ndarray]:
+    """The axis-aligned orientations (object -> world, (K, 3, 3)) the object keeps on a real
+    table (its largest face down always is one), and its centre's height [m] in each."""
+    rots = np.array(ORIENTATIONS)
+    heights = np.array([extent_along(obj, r, np.array([0.0, 0.0, -1.0])) for r in rots])
+    stable = np.array([_base_width(obj, r) for r in rots]) >= STABLE_RATIO * 2 * heights
+    return rots[stable], heights[stable]
+
+
 def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: ClosureSamples) -> GraspPlan:
     """Best presentation for ``obj`` (what the robot believes) resting at the table origin."""
     j_close = AXES.index(PRESENTATION[gc.name].closes)
-    rots = np.array(ORIENTATIONS)  # (24, 3, 3) object -> world
-    heights = np.array([extent_along(obj, r, np.array([0.0, 0.0, -1.0])) for r in rots])
-    # only presentations the object keeps on a real table (its largest face down always is one)
-    stable = np.array([_base_width(obj, r) for r in rots]) >= STABLE_RATIO * 2 * heights
-    rots, heights = rots[stable], heights[stable]
+    rots, heights = resting_orientations(obj)
     level = np.abs(rots[:, 2, j_close]) < 0.5
     lows = np.array([0.0] if PRESENTATION[gc.name].palm else [LOW_GRIP, 0.0])
     placements = [(c, r, _contacts(gc, obj, samples, c, r, j_close)) for c, r in _in_hand(gc, obj, geo)]
