@@ -19,7 +19,7 @@ BUILD_DIR = REPO_ROOT / "build" / "notebooks"
 QUICK_FIGURES_DIR = REPO_ROOT / "build" / "figures"
 KERNEL_NAME = "graspkit"
 CELL_TIMEOUT_S = 900
-#: A full run's longest cell (notebook 07's class census) takes 13-17 min on a 2-core machine.
+#: A full run's longest cell (notebook 07's class census) takes 12-17 min on a 2-core machine.
 FULL_CELL_TIMEOUT_S = 2400
 
 

@@ -7,9 +7,9 @@ import pytest
 
 from graspkit.sim import TrialSpec, run_trial
 from graspkit.sim.approach import TABLE_CLEARANCE_M, matrix
+from graspkit.sim.contacts import ClosureSamples
 from graspkit.sim.follow import following_wrist_z
 from graspkit.sim.hands import get_hand
-from graspkit.sim.placement import ClosureSamples
 from graspkit.sim.planning import closure_samples, plan_approach, plan_dims
 from graspkit.taxonomy import split
 

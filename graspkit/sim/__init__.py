@@ -8,7 +8,8 @@
 
 Modules: `objects` (primitives, mass, friction table), `scene` (the DIRECT world), `approach`,
 `placement` and `planning` (where the object sits in the hand, how it rests on the table, how
-the wrist approaches), `follow` (a pinch whose wrist sinks as the fingers curl, for objects too
+the wrist approaches), `contacts` (the closure replayed against the object: where each finger
+meets it and whether that holds), `follow` (a pinch whose wrist sinks as the fingers curl, for objects too
 thin for a fixed wrist), `trial` and `motion` (the state machine and its running state),
 `records` (specs and outcomes), `batch` (parallel trials with joblib, KB sweeps), `hands` /
 `ar10` / `gripper` (the hands a trial can drive), `feasibility` (the planner's check of a class

@@ -39,8 +39,9 @@ import pybullet as p
 from ..taxonomy import GraspClass
 from .objects import SimObject
 
-if TYPE_CHECKING:  # placement imports this module
-    from .placement import ClosureSamples, HandGeometry
+if TYPE_CHECKING:  # contacts and placement import this module
+    from .contacts import ClosureSamples
+    from .placement import HandGeometry
 
 AXES = "abc"
 #: Precision grasps hold a deep object this far [m] in from the face the fingers reach over.

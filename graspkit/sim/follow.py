@@ -30,16 +30,15 @@ from .approach import (
     quat_from_matrix,
     way_in,
 )
+from .contacts import ClosureSamples, replay_many
 from .objects import SimObject
 from .placement import (
     PRESHAPE_ALPHAS,
     PRESHAPE_GAP_M,
-    ClosureSamples,
     GraspPlan,
     HandGeometry,
     PlanScore,
-    _contacts,
-    _in_hand,
+    in_hand_placements,
     resting_orientations,
 )
 
@@ -51,6 +50,26 @@ def following_wrist_z(samples: ClosureSamples, rot_hand: np.ndarray) -> np.ndarr
     return TABLE_CLEARANCE_M - low.min(axis=1)
 
 
+def following_placements(gc: GraspClass, obj: SimObject, geo: HandGeometry,
+                         samples: ClosureSamples) -> list[tuple[np.ndarray, np.ndarray, int, np.ndarray]]:
+    """Every placement a table-following plan may use, for a precision class: (the object's
+    centre in the hand frame per closure sample (A, 3), object -> hand rotation, index of its
+    resting orientation in `placement.resting_orientations`, wrist height per sample (A,) [m])."""
+    j_close = AXES.index(PRESENTATION[gc.name].closes)
+    rots, heights = resting_orientations(obj)
+    keep = np.abs(rots[:, 2, j_close]) < 0.5  # level closure axis
+    up = np.array([0.0, 0.0, 1.0])
+    out = []
+    for centre, rot_oh in in_hand_placements(gc, obj, geo):
+        for r in np.flatnonzero(keep):
+            rot_hand = rots[r] @ rot_oh.T
+            wrist_z = following_wrist_z(samples, rot_hand)
+            # the object's centre in the hand frame moves down the hand as the wrist sinks
+            centres = centre[None, :] - np.outer(wrist_z - (heights[r] - rot_hand[2] @ centre), rot_hand.T @ up)
+            out.append((centres, rot_oh, int(r), wrist_z))
+    return out
+
+
 def plan_following(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: ClosureSamples) -> GraspPlan | None:
     """The best table-following plan predicted to hold ``obj`` resting at the table origin, by
     `placement.PlanScore` (the widest pre-shape first, as `placement.plan_grasp`); None when no
@@ -60,18 +79,10 @@ def plan_following(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: C
         return None
     j_close = AXES.index(pres.closes)
     rots, heights = resting_orientations(obj)
-    keep = np.abs(rots[:, 2, j_close]) < 0.5  # level closure axis
-    up = np.array([0.0, 0.0, 1.0])
-    candidates = []  # (placement centre per sample (A, 3), rot_oh, r, wrist z per sample, contacts)
-    for centre, rot_oh in _in_hand(gc, obj, geo):
-        for r in np.flatnonzero(keep):
-            rot_hand = rots[r] @ rot_oh.T
-            wrist_z = following_wrist_z(samples, rot_hand)
-            # the object's centre in the hand frame moves down the hand as the wrist sinks
-            centres = centre[None, :] - np.outer(wrist_z - (heights[r] - rot_hand[2] @ centre), rot_hand.T @ up)
-            cont = _contacts(gc, obj, samples, centres[:, None, :], rot_oh, j_close)
-            if cont.holds:
-                candidates.append((centres, rot_oh, int(r), wrist_z, cont))
+    placed = following_placements(gc, obj, geo, samples)
+    replays = replay_many(gc, obj, samples, [(centres[:, None, :], rot_oh) for centres, rot_oh, _, _ in placed], j_close)
+    candidates = [(centres, rot_oh, r, wrist_z, cont)
+                  for (centres, rot_oh, r, wrist_z), cont in zip(placed, replays) if cont.holds]
     best = None
     for pre in PRESHAPE_ALPHAS:
         a_pre = int(np.searchsorted(samples.alphas, pre - 1e-9))

@@ -11,7 +11,7 @@ axis-aligned orientations in which it is stable (the narrow side of the face it 
 simulation, exactly balanced, would keep it up); together these fix the wrist pose.
 
 For each placement the closure is replayed kinematically against the (believed) object: every
-finger moves along the planned path until one of its links touches (`ClosureSamples`), which
+finger moves along the planned path until one of its links touches (`contacts.replay`), which
 predicts where each finger meets the object and with what contact normal. `plan_grasp` keeps
 the best combination, comparing in order:
 
@@ -25,7 +25,7 @@ the best combination, comparing in order:
 3. the grasp is predicted to hold: the thumb and an opposing finger touch the object, with
    their distal pads and contact normals within the friction cone of the closure axis, and no
    opposing finger touches it otherwise (precision), or anywhere (power); a precision grip must
-   also pass the antipodal test (`_antipodal`): the line from the thumb's contact to the
+   also pass the antipodal test (`contacts.antipodal`): the line from the thumb's contact to the
    opposing contacts' centroid lies inside both friction cones, else the squeeze turns the
    object out of the grip (two pads offset along a handle, the lateral pinch's usual failure);
 4. the closure (each finger up to its contact) sweeps no deeper than `RAISE_TOLERANCE_M` into
@@ -62,11 +62,11 @@ from .approach import (
     WristPlan,
     extent_along,
     min_gap,
-    object_sdf,
     orthonormal_to,
     quat_from_matrix,
     way_in,
 )
+from .contacts import ClosureSamples, Contacts, replay_many
 from .objects import SimObject
 
 RAISE_TOLERANCE_M = 0.005
@@ -77,8 +77,6 @@ N_ROLL = 24
 #: Precision grips are placed this fraction of the object's half-height below its centre when
 #: the table allows (the pads then press on or below the widest section of a round object).
 LOW_GRIP = 0.35
-#: Contact normals must lie this much inside the friction cone (atan mu) of the closure axis.
-CONE_MARGIN_RAD = np.radians(3.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,22 +88,6 @@ class HandGeometry:
     u: np.ndarray
     palm_point: np.ndarray
     palm_normal: np.ndarray
-
-
-@dataclass(frozen=True, eq=False)
-class ClosureSamples:
-    """The hand's collision spheres along its closure, in its base frame: ``points`` (A, N, 3)
-    and ``radii`` (N,) at completions ``alphas`` (A,); ``finger`` (N,) the index of each
-    point's finger in ``fingers`` (-1: palm or a finger the class does not use); ``pad`` (N,)
-    whether the point is on that finger's distal (FSR) link. ``fingers[0]`` is the thumb, the
-    others the opposing virtual finger."""
-
-    alphas: np.ndarray
-    points: np.ndarray
-    radii: np.ndarray
-    finger: np.ndarray
-    pad: np.ndarray
-    fingers: tuple[str, ...]
 
 
 class PlanScore(NamedTuple):
@@ -149,7 +131,7 @@ class GraspPlan:
         return -float(self.score.neg_raise_excess_m)
 
 
-def _in_hand(gc: GraspClass, obj: SimObject, geo: HandGeometry) -> list[tuple[np.ndarray, np.ndarray]]:
+def in_hand_placements(gc: GraspClass, obj: SimObject, geo: HandGeometry) -> list[tuple[np.ndarray, np.ndarray]]:
     """Candidate (object centre, object->hand rotation) placements in the hand frame."""
     pres = PRESENTATION[gc.name]
     j_close = AXES.index(pres.closes)
@@ -187,88 +169,6 @@ def _base_width(obj: SimObject, rot_obj: np.ndarray) -> float:
     return float(min(ext[0], ext[1]))
 
 
-_PROBE = np.concatenate([np.eye(3), -np.eye(3)])
-
-
-def _sdf_normal(obj: SimObject, p: np.ndarray, h: float = 1e-4) -> np.ndarray:
-    d = object_sdf(obj, p + h * _PROBE)  # central differences, all six probes in one call
-    g = d[:3] - d[3:]
-    return g / max(np.linalg.norm(g), 1e-12)
-
-
-class _FingerContact(NamedTuple):
-    ok: bool | None  # None: the finger never touches; False: it touches but pushes the object out
-    align: float  # |cos| of its contact normal to the closure axis
-    surface: np.ndarray | None  # the touched point of the object (object frame)
-    normal: np.ndarray | None  # the object's outward normal there
-
-
-@dataclass(frozen=True)
-class _Contacts:
-    stop: np.ndarray  # (N,) the last sample index each point moves through (its finger's contact)
-    holds: bool  # the predicted contacts can hold the object
-    alignment: float  # worst |cos| of the thumb's and the best opposing finger's normal to the axis
-    first: int  # first sample at which anything touches (A if nothing does)
-
-
-def _contacts(gc: GraspClass, obj: SimObject, samples: ClosureSamples, centre: np.ndarray, rot_oh: np.ndarray,
-              j_close: int) -> _Contacts:
-    """Replay the closure against the object placed in the hand."""
-    n_alpha = len(samples.alphas)
-    palm = bool(PRESENTATION[gc.name].palm)
-    local = (samples.points - centre) @ rot_oh  # object frame, (A, N, 3)
-    gap = object_sdf(obj, local.reshape(-1, 3)).reshape(n_alpha, -1) - samples.radii
-    touching = gap <= 0.0
-    any_touch = touching.any(axis=1)
-    first = int(np.argmax(any_touch)) if any_touch.any() else n_alpha
-    stop = np.full(len(samples.radii), n_alpha - 1)
-    cos_cone = np.cos(max(0.0, np.arctan(obj.lateral_friction) - CONE_MARGIN_RAD))
-    per_finger = []
-    for k in range(len(samples.fingers)):
-        mine = samples.finger == k
-        hit = touching[:, mine].any(axis=1)
-        if not hit.any():
-            per_finger.append(_FingerContact(None, 0.0, None, None))
-            continue
-        a = int(np.argmax(hit))
-        stop[mine] = a
-        idx = np.flatnonzero(mine)[np.argmin(gap[a, mine])]
-        normal = _sdf_normal(obj, local[a, idx])  # outward, at the touching sphere
-        align = abs(normal[j_close])
-        if palm:  # a wrap holds wherever it touches
-            ok = True
-        else:  # pinches press with the pads (a lateral pinch presses on the index's side) inside the cone
-            ok = bool((samples.pad[idx] or (gc.type == "wt" and k > 0)) and align >= cos_cone)
-        surface = local[a, idx] - normal * (gap[a, idx] + samples.radii[idx])
-        per_finger.append(_FingerContact(ok, align, surface, normal))
-    idle = samples.finger < 0
-    stop[idle] = max([int(s) for s in stop[~idle]] or [n_alpha - 1])
-    thumb = per_finger[0]
-    opp = [f for f in per_finger[1:] if f.ok]
-    # an opposing finger pressing outside the friction cone pushes the object out
-    holds = bool(thumb.ok and opp) and all(f.ok is not False for f in per_finger[1:])
-    if holds and not palm:  # against the opposing pads' centroid: stricter than the hull for uneven contacts
-        holds = _antipodal(thumb.surface, thumb.normal, np.mean([f.surface for f in opp], axis=0),
-                           np.mean([f.normal for f in opp], axis=0), cos_cone)
-    return _Contacts(stop, holds, min(thumb.align, max(f.align for f in opp)) if holds else 0.0, first)
-
-
-def _antipodal(p1: np.ndarray, n1: np.ndarray, p2: np.ndarray, n2: np.ndarray, cos_cone: float) -> bool:
-    """Two-contact force closure (Nguyen's antipodal test): the line between the contacts lies
-    inside the friction cone of both inward normals (-n, n outward), so the squeeze along it
-    cannot turn the object out of the grip. Contact points are those of the hand's collision
-    samples (`hand_points`: capsule axes every 1 cm, closure steps of `SAMPLE_STEP`), so the test
-    is conservative for thin parallel faces, where the allowed offset along the face is only
-    thickness x tan(cone). Coincident points (under 0.1 mm apart) are no pinch."""
-    line = p2 - p1
-    dist = float(np.linalg.norm(line))
-    if dist < 1e-4:
-        return False
-    line /= dist
-    n2 = n2 / max(float(np.linalg.norm(n2)), 1e-12)
-    return bool(-n1 @ line >= cos_cone and n2 @ line >= cos_cone)
-
-
 def resting_orientations(obj: SimObject) -> tuple[np.ndarray, np.ndarray]:
     """The axis-aligned orientations (object -> world, (K, 3, 3)) the object keeps on a real
     table (its largest face down always is one), and its centre's height [m] in each."""
@@ -284,11 +184,14 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
     rots, heights = resting_orientations(obj)
     level = np.abs(rots[:, 2, j_close]) < 0.5
     lows = np.array([0.0] if PRESENTATION[gc.name].palm else [LOW_GRIP, 0.0])
-    placements = [(c, r, _contacts(gc, obj, samples, c, r, j_close)) for c, r in _in_hand(gc, obj, geo)]
-    cache: dict[tuple, _Contacts] = {}
+    in_hand = in_hand_placements(gc, obj, geo)
+    placements = [(c, r, cont) for (c, r), cont in zip(in_hand, replay_many(gc, obj, samples, in_hand, j_close))]
+    cache: dict[tuple, Contacts] = {}
     best = None
     for pre in PRESHAPE_ALPHAS:
         a_pre = int(np.searchsorted(samples.alphas, pre - 1e-9))
+        scored = []  # per placement: (clear, r, l_, key_c, x_z, lowest, excess)
+        todo: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}  # contacts to re-predict, in first-seen order
         for i, (centre, rot_oh, cont) in enumerate(placements):
             # the open hand (alpha 0) is not checked: see criterion 1
             clear = pre == 0.0 or (cont.first > a_pre and min_gap(obj, samples, centre, rot_oh, a_pre) >= PRESHAPE_GAP_M)
@@ -309,10 +212,15 @@ def plan_grasp(gc: GraspClass, obj: SimObject, geo: HandGeometry, samples: Closu
             # the hand ends up this far above the plan: re-predict the contacts there
             shift = float(deficit[r, l_] - lows[l_] * heights[r])
             key_c = (i, r, round(shift, 4))
-            if key_c not in cache:
-                up_in_hand = rot_oh @ rots[r][2]  # world up, in the hand frame, per unit of shift
-                cache[key_c] = cont if abs(shift) < 5e-4 else _contacts(gc, obj, samples, centre - up_in_hand * shift,
-                                                                       rot_oh, j_close)
+            if key_c not in cache and key_c not in todo:
+                if abs(shift) < 5e-4:
+                    cache[key_c] = cont
+                else:
+                    up_in_hand = rot_oh @ rots[r][2]  # world up, in the hand frame, per unit of shift
+                    todo[key_c] = (centre - up_in_hand * shift, rot_oh)
+            scored.append((clear, r, l_, key_c, x_z, lowest, excess))
+        cache.update(zip(todo, replay_many(gc, obj, samples, list(todo.values()), j_close)))
+        for (centre, rot_oh, _), (clear, r, l_, key_c, x_z, lowest, excess) in zip(placements, scored):
             c2 = cache[key_c]
             key = PlanScore(bool(clear), bool(level[r]), c2.holds, -float(excess[r, l_]), -round(float(heights[r]), 3),
                             bool(lows[l_] > 0), round(c2.alignment, 2), round(float(x_z[r, l_]), 4))

@@ -10,10 +10,11 @@ import pybullet as p
 from ..taxonomy import GraspClass
 from . import approach as ap
 from .approach import AXES
+from .contacts import ClosureSamples
 from .follow import plan_following
 from .hands import Closure, LoadedHand, SimHand
 from .objects import InvalidObjectError, SimObject, make_object
-from .placement import ClosureSamples, GraspPlan, HandGeometry, plan_grasp
+from .placement import GraspPlan, HandGeometry, plan_grasp
 from .records import TrialSpec
 
 #: Completion step of the kinematic replay of the closure.
@@ -36,17 +37,7 @@ def plan_approach(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, load
     dimensions and the object's nominal place (the table origin, no yaw). ``follow``: a
     precision plan that fails a criterion with the wrist fixed may be replaced by a
     table-following one predicted to hold (`graspkit.sim.follow`)."""
-    body = loaded.body_id
-    # hand geometry is given in the URDF base link frame; pybullet's base frame is the inertial one
-    inertial_pos, inertial_orn = p.getDynamicsInfo(body, -1, physicsClientId=cid)[3:5]
-    in_rot = ap.matrix(inertial_orn)
-    try:
-        believed = believed_object(spec)
-        g, u = contact_geometry(cid, loaded, hand, closure, gc, believed)
-    except (InvalidObjectError, ValueError) as exc:
-        raise PlanFailure(f"cannot plan the approach: {exc}") from None
-    geo = HandGeometry(g=g, u=u, palm_point=in_rot.T @ (np.array(hand.palm_point_m) - np.array(inertial_pos)),
-                       palm_normal=in_rot.T @ np.array(hand.palm_normal))
+    believed, geo = hand_geometry(cid, spec, gc, hand, loaded, closure)
     samples = closure_samples(cid, loaded, closure)
     plan = plan_grasp(gc, believed, geo, samples)
     if follow and plan.score[:4] != (True, True, True, 0.0):  # the fixed wrist fails a criterion
@@ -57,6 +48,22 @@ def plan_approach(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, load
         plan = GraspPlan(plan.object_orientation_xyzw, ap.raised(plan.wrist, ap.TABLE_CLEARANCE_M - plan.lowest_m),
                          plan.pre_alpha, plan.lowest_m, plan.score)
     return plan
+
+
+def hand_geometry(cid: int, spec: TrialSpec, gc: GraspClass, hand: SimHand, loaded: LoadedHand,
+                  closure: Closure) -> tuple[SimObject, HandGeometry]:
+    """The object as the robot believes it, and where the closure should meet it in the hand's
+    base (inertial) frame; `PlanFailure` when neither can be worked out."""
+    # hand geometry is given in the URDF base link frame; pybullet's base frame is the inertial one
+    inertial_pos, inertial_orn = p.getDynamicsInfo(loaded.body_id, -1, physicsClientId=cid)[3:5]
+    in_rot = ap.matrix(inertial_orn)
+    try:
+        believed = believed_object(spec)
+        g, u = contact_geometry(cid, loaded, hand, closure, gc, believed)
+    except (InvalidObjectError, ValueError) as exc:
+        raise PlanFailure(f"cannot plan the approach: {exc}") from None
+    return believed, HandGeometry(g=g, u=u, palm_point=in_rot.T @ (np.array(hand.palm_point_m) - np.array(inertial_pos)),
+                                  palm_normal=in_rot.T @ np.array(hand.palm_normal))
 
 
 def closure_samples(cid: int, loaded: LoadedHand, closure: Closure) -> ClosureSamples:
