@@ -34,7 +34,7 @@ def test_a_pinch_with_pads_offset_along_the_object_is_predicted_not_to_hold(offs
     assert got.holds is holds
 
 
-def _two_pads(offset_m: float = 0.0) -> ClosureSamples:
+def _two_pads(offset_m: float) -> ClosureSamples:
     alphas = np.linspace(0.0, 1.0, 5)
     y = np.linspace(0.04, 0.011, 5)
     points = np.stack([np.array([[0.0, -v, 0.0], [offset_m, v, 0.0], [0.0, 0.0, 0.05]]) for v in y])
@@ -53,7 +53,7 @@ def test_the_batched_replay_judges_every_placement_as_a_single_replay(monkeypatc
         placements.append((rng.normal(scale=0.01, size=3), q * np.sign(np.linalg.det(q))))
     placements.append((rng.normal(scale=0.01, size=(5, 1, 3)), np.eye(3)))  # a centre per closure sample
     single = [replay(split("rp.b"), obj, samples, c, r, 1) for c, r in placements]
-    monkeypatch.setattr(contacts, "BATCH_POINTS", 2 * 5 * 3)  # chunks of two placements, one left over
+    monkeypatch.setattr(contacts, "BATCH_POINTS", 3 * 5 * 3)  # chunks of three placements, the last one short
     batched = replay_many(split("rp.b"), obj, samples, placements, 1)
     assert len(batched) == len(placements)
     for one, many in zip(single, batched):
