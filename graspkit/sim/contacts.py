@@ -8,8 +8,8 @@ completion, and the object's outward normal there. `placement.plan_grasp` and
 `follow.plan_following` replay many placements of one object per plan, so `replay_many` measures
 all their sphere gaps at once, exactly only for the spheres inside the object's bounding box
 grown by their radius. The judgement per placement is the same as `replay`'s, bit for bit, and
-the same as the exact one-at-a-time replay it replaced: the 1962 plans of notebook 07's class
-census are unchanged, and take about half the time to plan (`benchmarks/bench_planner.py`).
+the same as an exact one-at-a-time replay's: `benchmarks/bench_planner.py` checks that, and
+times the two.
 """
 
 from __future__ import annotations
