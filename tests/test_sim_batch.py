@@ -38,6 +38,16 @@ def test_eligibility_reasons():
     assert eligibility({**ok, "b_cm": float("nan"), "mass_g": None}) == "b_cm, mass_g not known"
 
 
+def test_every_reason_an_object_is_not_eligible_is_listed():
+    from graspkit.sim.batch import ineligibility_reasons
+
+    ok = {"rigidity": "rigid", "a_cm": 10, "b_cm": 5, "c_cm": 2, "mass_g": 100}
+    assert ineligibility_reasons(ok) == []
+    bar = ineligibility_reasons({**ok, "rigidity": "squeezable", "a_cm": 61, "mass_g": 1361})
+    assert len(bar) == 3 and "rigid" in bar[0] and "longer" in bar[1] and "heavier" in bar[2]
+    assert eligibility({**ok, "rigidity": "squeezable", "a_cm": 61}) == bar[0]  # the first, as before
+
+
 def test_sweep_over_a_small_kb():
     kb = pd.DataFrame([
         {"id": "cube", "name": "cube", "a_cm": 4, "b_cm": 4, "c_cm": 4, "mass_g": 60, "shape": "compact",

@@ -24,6 +24,16 @@ def test_infeasible_classes_say_why(features, grasp_class, words):
     assert not check.planned and check.failures == ()  # none of these could be planned at all
 
 
+def test_the_squeeze_comes_from_the_hands_actuator_limits_not_the_urdf():
+    """The two-jaw gripper's joints store no effort (jointMaxForce 0) but push with 15 N each:
+    the check must see that squeeze, as the trial does."""
+    from graspkit.sim.gripper import JAW_FORCE_N
+
+    block = dict(a_cm=6.0, b_cm=4.0, c_cm=3.0, mass_g=80.0, shape="prism", material="wood", texture="medium")
+    check = check_grasp(block, "rp.b", hand="parallel")
+    assert check.grip_n == pytest.approx(JAW_FORCE_N) and "grip_too_weak" not in check.failed
+
+
 def test_a_closure_that_would_sweep_into_the_table_is_rejected():
     # a screwdriver-sized handle lying on the table: the wrap's fingers would pass under it, so the
     # plan raises the hand off the grasp it was planned for; the check says so instead

@@ -48,9 +48,13 @@ def test_a_flat_object_a_centimetre_thick_is_pinched_with_the_wrist_following_th
     assert out.outcome == "success", out.detail
     close = out.trace.phase == 2
     z = out.trace.wrist_pos_m[close, 2]
-    planned = np.array([used.wrist_z_at(a) for a in out.trace.alpha[close]])
+    # the trial drives the wrist from the furthest moving finger's completion
+    closure = get_hand(spec.hand).plan(spec.grasp_class, plan_dims(spec))
+    moving = [i for i, f in enumerate(out.trace.fingers) if f in (closure.moving_fingers or closure.active_fingers)]
+    lead = out.trace.alpha[close][:, moving].max(axis=1)
+    planned = np.array([used.wrist_z_at(a) for a in lead])
     assert np.ptp(z) > 0.002  # the wrist moved while the fingers curled ...
-    assert np.abs(z - planned).max() < 0.005  # ... along its plan (the trace's alpha is the fingers' mean)
+    assert np.abs(z - planned).max() < 0.001  # ... along its plan
 
 
 def test_a_plan_that_passes_with_the_wrist_fixed_is_unchanged():

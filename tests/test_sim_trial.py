@@ -86,14 +86,17 @@ def test_ar10_holds_a_paper_object():
     assert run_trial(spec).same_as(out)
 
 
-def test_leadscrew_ratchet_is_deterministic_and_keeps_the_grip(held):
+def test_leadscrew_ratchet_is_deterministic_and_keeps_the_grip():
     """The non-back-drivable actuator option (TrialParams.back_drivable=False) holds what the
-    plain motors hold, and gives the same result for a seed."""
-    spec = block(params=TrialParams(back_drivable=False))
+    plain motors hold on the AR10, and gives the same result for a seed."""
+    plain = run_trial(block(hand="ar10"))
+    spec = block(hand="ar10", params=TrialParams(back_drivable=False))
     out = run_trial(spec)
-    assert out.outcome == "success", out.detail
+    assert plain.outcome == out.outcome == "success", (plain.detail, out.detail)
     assert run_trial(spec).same_as(out)
-    assert not out.same_as(held)  # it is a different actuator model, not a no-op
+    # a different actuator model, not a no-op: the fingers end elsewhere (the specs differ too,
+    # so same_as alone could not tell)
+    assert out.grasp_angles_rad != plain.grasp_angles_rad and not out.trace.equals(plain.trace)
 
 
 def test_an_unexpected_error_is_a_recorded_outcome_not_a_crash(monkeypatch):
@@ -106,6 +109,39 @@ def test_an_unexpected_error_is_a_recorded_outcome_not_a_crash(monkeypatch):
     out = run_trial(block())
     assert out.outcome == "internal_error" and not out.success
     assert "RuntimeError: a bug in the state machine" in out.detail and out.outcome in FAILURE_REASONS
+
+
+def test_a_pybullet_api_error_is_an_internal_error_not_physics(monkeypatch):
+    from graspkit.sim import trial
+
+    def broken(*args, **kwargs):
+        raise p.error("GetJointInfo failed.")
+
+    monkeypatch.setattr(trial, "_link_names", broken)
+    out = run_trial(block())
+    assert out.outcome == "internal_error" and "GetJointInfo failed" in out.detail
+
+
+def test_the_determinism_check_takes_nan_and_arrays_in_the_spec():
+    """A KB row with a missing value gives a spec holding NaN; a copy from a worker process holds
+    another NaN object, and dimensions may come as an array: neither may break same_as."""
+    import pickle
+
+    spec = TrialSpec.from_features("x", {"a_cm": 5.0, "b_cm": 4.0, "c_cm": float("nan"), "mass_g": 50.0}, "rp.b",
+                                   hand="parallel")
+    out = run_trial(spec)
+    assert out.outcome == "invalid_object"
+    assert pickle.loads(pickle.dumps(out)).same_as(out)
+    as_array = block(dims_cm=np.array([6.0, 4.0, 3.0]), keep_trace=False)
+    assert as_array.dims_cm == (6.0, 4.0, 3.0) and hash(as_array) == hash(block(keep_trace=False))
+    assert run_trial(as_array).same_as(run_trial(block(keep_trace=False)))
+
+
+def test_a_failed_trial_reports_its_sim_time_from_the_step_count():
+    out = run_trial(block(params=TrialParams(wrist_tolerance_m=0.0), keep_trace=False))  # the wrist never gets there
+    assert out.outcome == "timeout"
+    steps = round(out.sim_time_s * 240)
+    assert out.sim_time_s == steps * (1.0 / 240.0)
 
 
 def test_sensor_and_trace_periods_need_not_divide_each_other():

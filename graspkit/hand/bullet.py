@@ -34,6 +34,13 @@ class BulletHand:
     def actuated(self) -> list[int]:
         return [self.joint_index[n] for n in JOINT_NAMES]
 
+    def force_limits(self) -> dict[int, float]:
+        """The torque limit [N m] `drive` gives each driven joint at ``force_scale`` 1, by pybullet
+        joint index: the 10 actuated ones and the coupled DIPs (which take their finger's)."""
+        limits = {j: EFFORT_NM["thumb" if i < 2 else "finger"] for i, j in enumerate(self.actuated)}
+        limits.update({self.joint_index[dip]: EFFORT_NM["finger"] for dip in DIP_OF})
+        return limits
+
     def _coupled(self, q: np.ndarray) -> tuple[list[int], list[float]]:
         idx, val = list(self.actuated), [float(v) for v in q]
         for dip, pip_channel in DIP_OF.items():

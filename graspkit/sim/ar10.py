@@ -57,6 +57,9 @@ class _LoadedAR10:
     def angles(self) -> np.ndarray:
         return self.handle.joints()
 
+    def force_limits(self) -> dict[int, float]:
+        return self.handle.force_limits()
+
     def fingertip_positions(self) -> dict[str, np.ndarray]:
         return dict(zip(FINGERS, self.handle.fingertips()))
 

@@ -50,21 +50,27 @@ def outcomes_frame(outcomes: Sequence[TrialOutcome]) -> pd.DataFrame:
 def eligibility(row: Mapping[str, Any]) -> str:
     """Why an object cannot be a trial of the KB sweep, or "" when it can: it must be rigid (the
     simulation has no soft bodies), at most `MAX_WIDTH_CM` wide (b), at least
-    `MIN_THICKNESS_CM` thick (c), at most `MAX_LENGTH_CM` long (a) and `MAX_MASS_G` heavy."""
-    if row.get("rigidity") != "rigid":
-        return f"not rigid ({row.get('rigidity')})"
+    `MIN_THICKNESS_CM` thick (c), at most `MAX_LENGTH_CM` long (a) and `MAX_MASS_G` heavy.
+    The first reason of `ineligibility_reasons`."""
+    reasons = ineligibility_reasons(row)
+    return reasons[0] if reasons else ""
+
+
+def ineligibility_reasons(row: Mapping[str, Any]) -> list[str]:
+    """Every reason `eligibility` could give, in its order (empty: the object is eligible)."""
+    reasons = [] if row.get("rigidity") == "rigid" else [f"not rigid ({row.get('rigidity')})"]
     missing = [k for k in ("a_cm", "b_cm", "c_cm", "mass_g") if not _is_number(row.get(k))]
     if missing:  # every comparison below is False for NaN, which would pass the row
-        return f"{', '.join(missing)} not known"
+        return [*reasons, f"{', '.join(missing)} not known"]
     if float(row["b_cm"]) > MAX_WIDTH_CM:
-        return f"b = {float(row['b_cm']):g} cm is wider than {MAX_WIDTH_CM:g} cm"
+        reasons.append(f"b = {float(row['b_cm']):g} cm is wider than {MAX_WIDTH_CM:g} cm")
     if float(row["c_cm"]) < MIN_THICKNESS_CM:
-        return f"c = {float(row['c_cm']):g} cm is thinner than {MIN_THICKNESS_CM:g} cm"
+        reasons.append(f"c = {float(row['c_cm']):g} cm is thinner than {MIN_THICKNESS_CM:g} cm")
     if float(row["a_cm"]) > MAX_LENGTH_CM:
-        return f"a = {float(row['a_cm']):g} cm is longer than {MAX_LENGTH_CM:g} cm"
+        reasons.append(f"a = {float(row['a_cm']):g} cm is longer than {MAX_LENGTH_CM:g} cm")
     if float(row["mass_g"]) > MAX_MASS_G:
-        return f"{float(row['mass_g']):g} g is heavier than {MAX_MASS_G:g} g"
-    return ""
+        reasons.append(f"{float(row['mass_g']):g} g is heavier than {MAX_MASS_G:g} g")
+    return reasons
 
 
 def _is_number(value: Any) -> bool:

@@ -16,8 +16,8 @@ most probable class the planner predicts to hold").
 
 Pinches (the precision types and the lateral pinch wt, which hold the object between two
 virtual fingers only) must also be strong enough: the largest squeeze the actuators can apply
-along the closure axis, from each fingertip's Jacobian and the joints' force limits
-(f <= tau_max_j / |J_j . n| for every joint j), gives a friction capacity 2 mu F (F: the weaker
+along the closure axis, from each fingertip's Jacobian and the actuators' force limits
+(`LoadedHand.force_limits`; f <= tau_max_j / |J_j . n| for every joint j), gives a friction capacity 2 mu F (F: the weaker
 of the thumb and the opposing fingers together; mu: the object's friction coefficient, the
 documented table of `graspkit.sim.objects`) that must carry `WEIGHT_SAFETY_FACTOR` x the
 believed weight. Wraps hold with the palm and many contacts and are not force-checked.
@@ -115,7 +115,8 @@ def squeeze_capacity_n(cid: int, loaded: LoadedHand, hand: SimHand, closure: Clo
     movable = [j for j in range(p.getNumJoints(body, physicsClientId=cid))
                if p.getJointInfo(body, j, physicsClientId=cid)[2] != p.JOINT_FIXED]
     q = [p.getJointState(body, j, physicsClientId=cid)[0] for j in movable]
-    tau_max = np.array([p.getJointInfo(body, j, physicsClientId=cid)[10] for j in movable])
+    limits = loaded.force_limits()  # what the actuators drive with, not the URDF's stored efforts
+    tau_max = np.array([limits.get(j, 0.0) for j in movable])
     zeros = [0.0] * len(movable)
     tips = loaded.fingertip_positions()
 

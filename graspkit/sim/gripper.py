@@ -36,6 +36,9 @@ class _Loaded:
         for j, q in enumerate(angles_rad):
             p.resetJointState(self.body_id, j, float(q), physicsClientId=self.client)
 
+    def force_limits(self) -> dict[int, float]:
+        return {0: JAW_FORCE_N, 1: JAW_FORCE_N}
+
     def angles(self) -> np.ndarray:
         return np.array([s[0] for s in p.getJointStates(self.body_id, [0, 1], physicsClientId=self.client)])
 

@@ -80,6 +80,10 @@ class LoadedHand(Protocol):
     def angles(self) -> np.ndarray:
         """Measured actuated joint angles [rad]."""
 
+    def force_limits(self) -> dict[int, float]:
+        """The force [N] or torque [N m] limit of each driven joint at ``force_scale`` 1, by
+        pybullet joint index (a joint not listed is not driven)."""
+
     def fingertip_positions(self) -> dict[str, np.ndarray]:
         """World positions [m] of the fingertip pad centres, by finger."""
 

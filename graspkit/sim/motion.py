@@ -20,7 +20,7 @@ class TrialFailure(Exception):
         self.reason, self.detail = reason, detail
 
 
-#: An object further than this from the table's centre (or below -0.5 m, above 2 m) has left the scene.
+#: An object further than this from the table's centre along x or y (or below -0.5 m, above 2 m) has left the scene.
 SCENE_HALF_WIDTH_M = 1.0
 
 
@@ -147,7 +147,8 @@ class TrialRun:
         for _ in range(n):
             p.stepSimulation(physicsClientId=self.cid)
             self.steps += 1
-            self.scene.sim_time_s += self.scene.physics.time_step_s
+            # from the step count, as a finished trial reports it (a running sum drifts in the last bits)
+            self.scene.sim_time_s = self.steps * self.scene.physics.time_step_s
             if self.steps % self.prm.sensor_period_steps == 0:
                 self.sense()
                 if self.held is not None:
@@ -157,7 +158,7 @@ class TrialRun:
             if self.spec.keep_trace and self.steps % self.prm.trace_period_steps == 0:
                 self.rows.append((self.steps * self.scene.physics.time_step_s, self.phase, *self.obj_pos,
                                   *self.obj_orn, *self.wrist, *self.fsr, sum(self.obj_contact.values()),
-                                  float(np.mean(list(self.alpha.values())))))
+                                  *(self.alpha[f] for f in self.fingers)))
 
     def n_steps(self, seconds: float) -> int:
         return max(1, int(round(seconds / self.scene.physics.time_step_s)))
@@ -176,7 +177,7 @@ class TrialRun:
         if not self.spec.keep_trace:
             return None
         k = len(self.fingers)
-        a = np.array(self.rows, dtype=float).reshape(-1, 14 + k)
+        a = np.array(self.rows, dtype=float).reshape(-1, 13 + 2 * k)
         return Trace(fingers=self.fingers, t_s=a[:, 0], phase=a[:, 1].astype(int), object_pos_m=a[:, 2:5],
                      object_quat_xyzw=a[:, 5:9], wrist_pos_m=a[:, 9:12], fsr_n=a[:, 12:12 + k],
-                     contact_n=a[:, 12 + k], alpha=a[:, 13 + k])
+                     contact_n=a[:, 12 + k], alpha=a[:, 13 + k:])

@@ -115,6 +115,11 @@ class TrialSpec:
     def __post_init__(self) -> None:
         if not isinstance(self.seed, numbers.Integral) or isinstance(self.seed, bool) or self.seed < 0:
             raise ValueError(f"TrialSpec.seed must be a whole number >= 0, got {self.seed!r}")
+        # an array or list of dimensions is kept as a tuple, so that specs compare and hash
+        for name in ("dims_cm", "plan_dims_cm"):
+            value = getattr(self, name)
+            if isinstance(value, (list, np.ndarray)):
+                object.__setattr__(self, name, tuple(_number(v) for v in value))
 
     @classmethod
     def from_features(cls, object_id: str, features: Mapping[str, Any], grasp_class: str, **kw: Any) -> TrialSpec:
@@ -155,11 +160,24 @@ def _number(value: Any) -> Any:
         return value
 
 
+def _same_value(a: Any, b: Any) -> bool:
+    """Equality with NaN equal to NaN, also inside tuples and dataclasses (a spec with a missing
+    texture or size holds NaN, and its copy from a worker process holds another NaN object)."""
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (np.isnan(a) and np.isnan(b))
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(_same_value(x, y) for x, y in zip(a, b))
+    if hasattr(a, "__dataclass_fields__") and type(a) is type(b):
+        return all(_same_value(getattr(a, f.name), getattr(b, f.name)) for f in fields(a))
+    return bool(a == b)
+
+
 @dataclass(frozen=True, eq=False)
 class Trace:
     """Sampled at `TrialParams.trace_period_steps`. fsr_n: fingertip normal force per finger
     (columns in `fingers` order) from contacts with anything; contact_n: total normal force
-    between the hand and the object."""
+    between the hand and the object; alpha: each finger's commanded closure completion (columns
+    in `fingers` order)."""
 
     fingers: tuple[str, ...]
     t_s: np.ndarray
@@ -216,8 +234,7 @@ class TrialOutcome:
         for f in fields(self):
             if f.name in ("wall_time_s", "trace"):
                 continue
-            a, b = getattr(self, f.name), getattr(other, f.name)
-            if a != b and not (isinstance(a, float) and isinstance(b, float) and np.isnan(a) and np.isnan(b)):
+            if not _same_value(getattr(self, f.name), getattr(other, f.name)):
                 return False
         if (self.trace is None) != (other.trace is None):
             return False

@@ -168,7 +168,8 @@ def choose(model: SuccessModel, features: Mapping[str, Any], prior: Sequence[flo
     P^(class | object) over `CLASSES`) and return the plannable class with the highest
     predicted success (ties: the higher prior; any class when the hand can plan none), the
     predictions over `CLASSES`, and whether the chosen class is plannable (`Choice`): the rule
-    `held_out_choices` measures."""
+    `held_out_choices` measures. Raises `InvalidObjectError` (naming the value) for an object the
+    simulation cannot build, such as one with no mass: there is nothing to choose for."""
     from .feasibility import check_grasp
 
     checks = [check_grasp(features, c) for c in CLASSES]

@@ -227,8 +227,10 @@ def _lift_and_hold(run: TrialRun, grasp: np.ndarray, info: dict) -> dict:
     names = _link_names(cid, run.loaded.body_id)
     held_by = tuple(sorted({names.get(k, str(k)) for k in run.obj_contact}))
     touches_table = bool(p.getContactPoints(bodyA=run.scene.object_id, bodyB=run.scene.table_id, physicsClientId=cid))
-    if touches_table or not run.obj_contact:
+    if touches_table:
         outcome, detail = "drop", "the object is back on the table at the end of the hold"
+    elif not run.obj_contact:
+        outcome, detail = "drop", "the hand no longer touches the object at the end of the hold"
     elif lift < prm.min_lift_m:
         outcome, detail = "slip", f"the object rose only {lift * 100:.1f} cm"
     elif watch.slip_m > prm.slip_limit_m:
@@ -240,7 +242,9 @@ def _lift_and_hold(run: TrialRun, grasp: np.ndarray, info: dict) -> dict:
 
 
 def _place_and_release(run: TrialRun, top: np.ndarray, grasp: np.ndarray) -> None:
-    """7. Place and 8. release, for the record: the outcome is decided before."""
+    """7. Place and 8. release. The hold's verdict stands unless the object is knocked off the
+    table or the physics blows up while it is set down (`TrialRun.sense`): then the trial is
+    the ``drop`` or ``physics_instability`` it raises, as in any other phase."""
     prm = run.prm
     run.phase = 6
     run.move_wrist_over(top, grasp + np.array([0.0, 0.0, prm.place_height_m]), prm.place_duration_s)
@@ -299,6 +303,6 @@ def _attempt(spec: TrialSpec, physics: PhysicsParams | None, observer, info: dic
             out = _execute(scene, spec, hand, closure, info, observer)
         except TrialFailure as exc:
             return fail(exc.reason, exc.detail, info, scene.sim_time_s)
-        except p.error as exc:
-            return fail("physics_instability", f"pybullet error: {exc}", info, scene.sim_time_s)
+        # a pybullet API error (p.error) is a bug of ours, not the physics': run_trial records it
+        # as an internal_error
     return TrialOutcome(**{**out.__dict__, "wall_time_s": time.perf_counter() - t0})
