@@ -408,3 +408,21 @@ def test_fixed_misreadings(text, label, dims, warnings):
     assert (r.label, got, r.warnings) == (label, dims, warnings)
     if "remote" in text:
         assert r.stated.material == "plastic"
+
+
+@pytest.mark.parametrize("text, label, mass, warning", [
+    ("a steel bar weighing 3 tons", "steel bar", None, "dropped implausible mass '3 tons'"),
+    ("90000 tonnes", None, None, "dropped implausible mass '90000 tonnes'"),
+    ("a 3 tonne block", "block", None, "dropped implausible mass '3 tonne'"),
+    ("a 10 st sack", "sack", 63_502.9318, None),
+    ("a rock weighing 2 stone", "rock", 12_700.58636, None),
+    ("minus 5 cm", None, None, "dropped implausible length 'minus 5 cm' = -5 cm: a size cannot be negative"),
+    ("a rod 3 zorks long", "rod", None, "ignored '3 zorks long': 'zorks' is no unit of length the parser knows"),
+])
+def test_masses_in_tons_and_stone_negative_and_unknown_units_are_read_or_reported(text, label, mass, warning):
+    """Nothing is lost silently: a mass in tons is read and dropped as implausible, stone kept,
+    a negative or unreadable measure named in a warning; unit words are no part of the label."""
+    r = parse(text, impute_missing=False)
+    assert r.label == label and r.stated.mass_g == (None if mass is None else pytest.approx(mass))
+    assert r.stated.a_cm is None and r.stated.material == ("metal" if "steel" in text else None)  # no stone
+    assert (warning is None and r.warnings == ()) or any(w.startswith(warning) for w in r.warnings), r.warnings

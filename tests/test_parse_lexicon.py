@@ -49,3 +49,18 @@ def test_issue_synonyms():
 def test_dimension_words_have_slot_preferences():
     for kind in set(lexicon.DIM_AFTER.values()) | set(lexicon.DIM_NOUN.values()):
         assert kind in lexicon.SLOT_PREFERENCE
+
+
+@pytest.mark.parametrize("word, factor", [
+    ("tonne", 1e6), ("tonnes", 1e6), ("metric ton", 1e6), ("metric tons", 1e6), ("stone", 6350.29318),
+    ("stones", 6350.29318), ("st", 6350.29318), ("long tons", 1_016_046.9088),
+    ("ton", 907_184.74), ("tons", 907_184.74),  # a bare ton: the US short ton, read with a warning
+])
+def test_tonnes_tons_and_stone_are_masses(word, factor):
+    assert lexicon.unit_factor(word) == ("mass", pytest.approx(factor))
+    assert word in lexicon.AFTER_NUMBER_UNITS  # never "a ton" (a figure of speech), "a stone" (a material)
+
+
+def test_st_is_the_stone_only_in_lower_case():
+    assert lexicon.unit_factor("St") is None and lexicon.unit_factor("ST") is None  # St. Ives
+    assert lexicon.AMBIGUOUS_UNITS == {"ton", "tons"}

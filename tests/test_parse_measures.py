@@ -126,3 +126,56 @@ def test_a_size_without_a_unit_borrows_none_from_another_measure():
     # a unit that measures no number is a header the size may take, in its sentence or another
     assert values("Size (cm): 12 x 5 x 3") == values("12 x 5 x 3. All sizes in cm.") == [12.0, 5.0, 3.0]
     assert values("20 x 10 x 5 cm, a 2 m cord") == [20.0, 10.0, 5.0, 200.0]
+
+
+@pytest.mark.parametrize("text, warning", [
+    ("minus 5 cm", "dropped implausible length 'minus 5 cm' = -5 cm: a size cannot be negative"),
+    ("-5 cm", "dropped implausible length '-5 cm' = -5 cm: a size cannot be negative"),
+    ("weighing -3 kg", "dropped implausible mass '-3 kg' = -3000 g: a mass cannot be negative"),
+])
+def test_a_negative_measure_is_dropped_with_a_warning_that_says_so(text, warning):
+    assert measures(text) == ([], [warning])
+
+
+@pytest.mark.parametrize("text, grams", [("weighs 3 tons", 2.72155e6), ("a 3 tonne block", 3e6),
+                                         ("90000 tonnes", 9e10), ("a 1 metric ton crate", 1e6)])
+def test_tons_and_tonnes_are_read_and_dropped_as_implausible(text, grams):
+    ms, warnings = measures(text)
+    assert ms == [] and len(warnings) == 1 and "dropped implausible mass" in warnings[0]
+    assert f"= {grams:g} g" in warnings[0]
+
+
+def test_a_kept_mass_in_tons_is_read_as_short_tons_with_a_warning():
+    assert values("weighs 0.1 ton", "mass") == [pytest.approx(90_718.474)]
+    assert measures("weighs 0.1 ton")[1] == [
+        "read '0.1 ton' as US short tons (907.185 kg); a ton may also be a UK long ton (1016.05 kg) or a metric "
+        "tonne (1000 kg)"]
+    assert measures("weighs 0.1 long tons") == (measures("weighs 0.1 long tons")[0], [])  # unambiguous
+
+
+@pytest.mark.parametrize("text, grams", [("2 stone", 12_700.586), ("a 10 st sack", 63_502.932),
+                                         ("weighs 12 stone 7 lb", 79_378.665)])
+def test_stone_is_a_plausible_mass(text, grams):
+    assert values(text, "mass") == [pytest.approx(grams, abs=0.01)]
+    assert measures(text)[1] == []
+
+
+@pytest.mark.parametrize("text, warning", [
+    ("3 zorks long", "ignored '3 zorks long': 'zorks' is no unit of length the parser knows"),
+    ("a rod three zorks in diameter", "ignored 'three zorks in diameter': 'zorks' is no unit of length the parser knows"),
+    ("a box 10 cm long, 2 fingers wide", "ignored '2 fingers wide': 'fingers' is no unit of length the parser knows"),
+    ("it weighs about 3 zorks", "ignored 'weighs about 3 zorks': 'zorks' is no unit of mass the parser knows"),
+    ("weight: 3 zorks", "ignored 'weight: 3 zorks': 'zorks' is no unit of mass the parser knows"),
+    ("it weighs about 3.", "ignored 'weighs about 3': a mass without a unit"),
+])
+def test_a_number_where_a_measure_belongs_with_an_unknown_unit_is_reported(text, warning):
+    assert warning in measures(text)[1]
+
+
+@pytest.mark.parametrize("text", [
+    "a pack of 12 pencils, each 19 cm long", "4 AA batteries", "a 3 seater sofa 200 cm long", "a 12 pack",
+    "a 3-hole punch", "Safety 1st plugs, 6 inches long", "a 3 stone ring", "a set of 3 knives weighing 200 g",
+    "weighs 2 kg, with 3 hooks", "a 2 person tent", "it weighs a ton",
+])
+def test_counts_and_ordinals_are_not_reported(text):
+    assert measures(text)[1] == []

@@ -165,3 +165,36 @@ def annotated(text, all_caps=None):
 ])
 def test_an_upper_case_g_or_m_is_a_unit_only_in_an_all_caps_text(text, all_caps, tag):
     assert [t for w, t in annotated(text, all_caps) if w in ("G", "M")] == [tag]
+
+
+# -- tonnes, stone, negative numbers -----------------------------------------------------------
+
+@pytest.mark.parametrize("text, unit", [
+    ("a 3 tonne block", "tonne"), ("weighs 90000 tonnes", "tonnes"), ("a 1 metric ton crate", "metric ton"),
+    ("3 long tons", "long tons"), ("a 2 ton jack", "ton"), ("a 2-ton jack", "ton"), ("2 stone", "stone"),
+    ("weighs 12 stone 7 lb", "stone"), ("weighs 3 stones", "stones"), ("a 10 st sack", "st"), ("11st", "st"),
+    ("A 10 ST SACK", "ST"),
+])
+def test_tonnes_tons_and_stone_after_a_number_are_mass_units(text, unit):
+    assert [w for w, tag, _ in tagged(text) if tag == "NNM"] == [unit]
+
+
+@pytest.mark.parametrize("text", [
+    "it weighs a ton", "a stone bowl", "tons of pockets", "a 3 stone ring",  # three stones
+    "a ring with 3 stones", "Safety 1st plugs", "SAFETY 1ST PLUGS", "the 21st century", "10 St Mary Street",
+])
+def test_tons_and_stones_that_are_no_measure(text):
+    assert not any(tag == "NNM" for _, tag, _ in tagged(text))
+
+
+@pytest.mark.parametrize("text, value", [
+    ("minus 5 cm", -5.0), ("negative 2.5 kg", -2.5), ("minus five and a half inches", -5.5), ("-5 cm", -5.0),
+    ("−5 cm", -5.0),
+])
+def test_a_sign_word_makes_its_number_negative(text, value):
+    out = tagged(text)
+    assert out[0][1] == "CD" and out[0][2] == pytest.approx(value) and out[1][1] in ("NNU", "NNM")
+
+
+def test_minus_after_plus_is_a_tolerance_as_before():
+    assert [v for _, tag, v in tagged("10 cm plus or minus 2 mm") if tag == "CD"] == [10.0, 2.0]

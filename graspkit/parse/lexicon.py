@@ -19,8 +19,27 @@ EXTRA_LENGTH_CM: dict[str, float] = {
     "kilometer": 100_000.0, "kilometers": 100_000.0, "mile": 160_934.4, "miles": 160_934.4,
     "micron": 1e-4, "microns": 1e-4, "cm's": 1.0, "millimetre's": 0.1, "inche": 2.54, "inchs": 2.54,
 }
-#: mass spellings absent from graspkit.units (g per unit)
-EXTRA_MASS_G: dict[str, float] = {"grm": 1.0, "grms": 1.0, "kilogramme's": 1000.0, "lb's": 453.59237}
+_STONE_G, _SHORT_TON_G, _LONG_TON_G = 6350.29318, 907_184.74, 1_016_046.9088  # 14, 2000, 2240 lb
+#: mass spellings absent from graspkit.units (g per unit); the two-word tons are one token
+#: (quantities.merge_numbers). Nothing one can grasp weighs a ton: tons are read so that the
+#: plausibility check drops such a mass with its warning (a stone, 6.35 kg, may be plausible)
+EXTRA_MASS_G: dict[str, float] = {
+    "grm": 1.0, "grms": 1.0, "kilogramme's": 1000.0, "lb's": 453.59237,
+    "tonne": 1e6, "tonnes": 1e6, "metric ton": 1e6, "metric tons": 1e6,
+    "short ton": _SHORT_TON_G, "short tons": _SHORT_TON_G, "long ton": _LONG_TON_G, "long tons": _LONG_TON_G,
+    "stone": _STONE_G, "stones": _STONE_G, "st": _STONE_G,
+    # a bare ton is the US short ton (2000 lb), the usual "ton" of American English, whose customary
+    # units the parser reads; it may also be the UK long ton (2240 lb, 12 % more) or a tonne, so a
+    # ton mass that is kept gets a warning (measures.py, AMBIGUOUS_UNITS)
+    "ton": _SHORT_TON_G, "tons": _SHORT_TON_G,
+}
+#: units whose size depends on the country: a mass stated in them is read with a warning
+AMBIGUOUS_UNITS = frozenset(("ton", "tons"))
+#: units read only right after a number: "in" (the preposition), "m" and "g" (letters), "st"
+#: ("St. Ives"), "stone" (a material), and the tons, which after "a" are a figure of speech
+#: ("it weighs a ton")
+AFTER_NUMBER_UNITS = frozenset("in in. m g st stone stones ton tons tonne tonnes".split()) | frozenset(
+    w for w in EXTRA_MASS_G if " " in w)
 
 #: measurement words that are not sizes or masses: their numbers must not become dimensions
 OTHER_UNITS: frozenset[str] = frozenset("""
@@ -30,8 +49,9 @@ a amp amps mhz ghz hz gb mb tb kb mp px dpi rpm psi bar kpa db % percent degree 
 sheet sheets page pages ct count pcs pc piece pieces pack packs
 """.split())
 
-#: single-letter units are read only in lower case ("3M tape" is a brand, not 3 metres)
-_CASE_SENSITIVE = {"m", "g"}
+#: single-letter units and "st" are read only in lower case ("3M tape" is a brand, not 3
+#: metres; "St" is a saint or a street); quantities._unit_of reads them in an all-caps text
+_CASE_SENSITIVE = {"m", "g", "st"}
 
 
 @lru_cache(maxsize=8192)

@@ -15,7 +15,15 @@ from dataclasses import dataclass
 
 from ..units import canonical_unit
 from .chunking import Chunk, chunk_quantities
-from .lexicon import CAPACITY_WORDS, VESSEL_NOUNS, WEIGHT_WORDS, unit_factor
+from .lexicon import (
+    AMBIGUOUS_UNITS,
+    CAPACITY_WORDS,
+    DIM_AFTER,
+    DIM_NOUN,
+    VESSEL_NOUNS,
+    WEIGHT_WORDS,
+    unit_factor,
+)
 from .tagging import Token
 
 #: plausible sizes of a graspable object (cm) and masses (g); outside: dropped with a warning
@@ -31,6 +39,10 @@ _CAPACITY_AFTER = frozenset("capacity max maximum load limit".split())
 #: looking back from a mass for a capacity word stops at these
 _WEIGH_VERBS = frozenset("weigh weighs weighed weighing".split())
 _CLAUSE_BREAKS = frozenset(", ; ( )".split())
+#: a number right after these (or a word or two later: "weighs about 3") is meant to be a mass
+_MASS_SLOT_WORDS = _WEIGH_VERBS | frozenset(("weight", "mass"))
+#: tags of a word after a number that is read already: a unit or a dimension word
+_MEASURE_TAGS = frozenset("NNU NNM NNV JJD NND XBY".split())
 #: tags of the words of a noun phrase after a measure ("32 oz wide mouth bottle")
 _NOUN_PHRASE_TAGS = frozenset("JJ JJR JJS NN NNS NNP NNPS VBG VBN".split())
 
@@ -75,19 +87,24 @@ class _Reader:
         pool = here or [t for t, measuring in self._units if not (free and measuring)]
         return min(pool, key=lambda t: abs(t.start - pos)) if pool else None
 
-    def _add(self, quantity: str, value: float, dim: str | None, group: int, toks: list[Token]) -> None:
+    def _add(self, quantity: str, value: float, dim: str | None, group: int, toks: list[Token]) -> bool:
+        """Keep a measure if it is plausible (and say so), else drop it with a warning."""
         lo, hi = LENGTH_RANGE_CM if quantity == "length" else MASS_RANGE_G
         start, end = toks[0].start, toks[-1].end
         snippet = self.text[start:end]
         if lo <= value <= hi:  # false for nan; infinities are out of range
             self.measures.append(Measure(quantity, value, dim, group, start, end, snippet))
-            return
+            return True
         unit = "cm" if quantity == "length" else "g"
         if not math.isfinite(value):
             self.warnings.append(f"dropped {quantity} {snippet!r}: not a finite number")
+        elif value < 0:  # "-5 cm", "minus 5 cm": a sign is never dropped to make it plausible
+            self.warnings.append(f"dropped implausible {quantity} {snippet!r} = {value:g} {unit}: "
+                                 f"a {'size' if quantity == 'length' else 'mass'} cannot be negative")
         else:
             self.warnings.append(
                 f"dropped implausible {quantity} {snippet!r} = {value:g} {unit} (plausible: {lo:g}-{hi:g} {unit})")
+        return False
 
     # -- chunks --------------------------------------------------------------------------------
     def _qty(self, tokens: list[Token], node: Chunk, dim: str | None, group: int = -1) -> None:
@@ -96,8 +113,10 @@ class _Reader:
         toks = [num, unit]
         if unit.unit == "length":
             self._add("length", num.value * unit.factor, dim, group, toks)
-        elif unit.unit == "mass":
-            self._add("mass", num.value * unit.factor, None, group, toks)
+        elif unit.unit == "mass" and self._add("mass", num.value * unit.factor, None, group, toks) \
+                and unit.lower in AMBIGUOUS_UNITS:  # only a kept mass: a dropped one is implausible in any ton
+            self.warnings.append(f"read {self.measures[-1].text!r} as US short tons (907.185 kg); a ton may "
+                                 "also be a UK long ton (1016.05 kg) or a metric tonne (1000 kg)")
 
     def _bare(self, tokens: list[Token], i: int, dim: str | None, group: int, span: list[Token]) -> None:
         unit = self._inherited_unit(tokens, i)
@@ -183,7 +202,11 @@ class _Reader:
                 if "/" in tok.lower and _ZERO_DENOMINATOR.fullmatch(tok.lower):
                     self.warnings.append(f"ignored {tok.text!r}: a fraction with a zero denominator")
                     continue
-                if i >= last or not tok.facts.has_digit or id(tok) in consumed:
+                if id(tok) in consumed:
+                    continue
+                if tok.tag == "CD" and tok.value is not None and (i == last or tokens[i + 1].tag not in _MEASURE_TAGS):
+                    self._check_unit(tokens, i)
+                if i >= last or not tok.facts.has_digit:
                     continue
                 nxt = tokens[i + 1]
                 unreadable = tok.value is None and nxt.lower != "in" and unit_factor(nxt.text) is not None
@@ -191,6 +214,28 @@ class _Reader:
                     self.warnings.append(f"ignored {self.text[tok.start:nxt.end]!r}: "
                                          f"{'an unreadable number' if tok.value is None else 'a measure'}"
                                          " that fits no size or mass")
+
+    def _check_unit(self, tokens: list[Token], i: int) -> None:
+        """Warn on an unread number where a size or a mass belongs, whose unit is no unit we
+        know: "3 zorks long", "3 zorks in diameter", "weighs 3 zorks", "weighs about 3". Only
+        there: elsewhere a number before a word mostly counts things ("a 12 pack", "2 AA
+        batteries", "a 3 seater sofa") and is rightly no feature."""
+        words = [t.lower for t in tokens[i + 1:i + 4]] + ["", "", ""]
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+        word = nxt is not None and nxt.facts.has_alpha and not nxt.facts.has_digit and nxt.tag != "CD"
+        if word and (words[1] in DIM_AFTER or words[1] == "in" and words[2] in DIM_NOUN):
+            last = tokens[i + 2 if words[1] in DIM_AFTER else i + 3]
+            self.warnings.append(f"ignored {self.text[tokens[i].start:last.end]!r}: "
+                                 f"{nxt.text!r} is no unit of length the parser knows")
+            return
+        weigh = next((t for t in tokens[max(0, i - 3):i] if t.lower in _MASS_SLOT_WORDS), None)
+        if weigh is None or nxt is not None and nxt.tag == "CD":
+            return
+        if word:
+            self.warnings.append(f"ignored {self.text[weigh.start:nxt.end]!r}: "
+                                 f"{nxt.text!r} is no unit of mass the parser knows")
+        else:
+            self.warnings.append(f"ignored {self.text[weigh.start:tokens[i].end]!r}: a mass without a unit")
 
 
 def _measures_a_number(tokens: list[Token], k: int) -> bool:

@@ -119,8 +119,10 @@ def _negated_intro(tokens: list[Token], intro_at: int, i: int) -> bool:
 
 
 def _unit_after_number(tokens: list[Token], i: int) -> bool:
-    # "a box 1.000,5 g": the unit of an unreadable number is no part of the object's name
-    return i > 0 and tokens[i - 1].facts.has_digit and unit_factor(tokens[i].text) is not None
+    # "a box 1.000,5 g": the unit of an unreadable number is no part of the object's name; after
+    # a number read, quantities.tag_units decided ("a 3 stone ring" counts stones)
+    return i > 0 and tokens[i - 1].facts.has_digit and unit_factor(tokens[i].text) is not None and (
+        tokens[i - 1].tag != "CD" or tokens[i].tag in ("NNU", "NNM", "NNV"))
 
 
 def _find_label(sentences: list[list[Token]]) -> tuple[str | None, set[int], int]:
@@ -206,10 +208,10 @@ def _material(sentences: list[list[Token]], label_ids: set[int], label_sentence:
     before = 0  # tokens in the sentences before this one
     for s_no, tokens in enumerate(sentences):
         n = len(tokens)
-        # the tokens any branch below can read as a material, and the material intros ("made" is
-        # matched as a word: its lemma is "make")
-        candidates = [i for i, t in enumerate(tokens) if t.lower in _MATERIAL_CUES or t.lemma in MATERIALS
-                      or "-" in t.lower or "paper" in t.lower]
+        # the tokens any branch below can read as a material (not the unit of "weighs 2 stone"),
+        # and the material intros ("made" is matched as a word: its lemma is "make")
+        candidates = [i for i, t in enumerate(tokens) if t.tag != "NNM" and (
+            t.lower in _MATERIAL_CUES or t.lemma in MATERIALS or "-" in t.lower or "paper" in t.lower)]
         if not candidates:
             before += n
             continue

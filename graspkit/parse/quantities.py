@@ -12,7 +12,15 @@ from __future__ import annotations
 
 import math
 
-from .lexicon import DIM_AFTER, DIM_NOUN, OTHER_UNITS, UNIT_COMPOUNDS, unit_factor
+from .lexicon import (
+    AFTER_NUMBER_UNITS,
+    DIM_AFTER,
+    DIM_NOUN,
+    OTHER_UNITS,
+    UNIT_COMPOUNDS,
+    WEIGHT_WORDS,
+    unit_factor,
+)
 from .numbers import COUNTED_PART, is_fraction_token, midpoint, number_value, read_number
 from .tagging import Token
 from .words import FACTS, IS_MEASURE_WORD, MAY_START_NUMBER
@@ -27,6 +35,12 @@ _MEASURE_PREFIXES = frozenset("fl fluid square sq cubic cu".split())
 _QUOTES = frozenset(('"', "”", "″", "'", "’", "′", "#", "''", "’’", "′′"))  # '' is an inch mark (tagging.tokenize)
 #: after a number, "in" is a preposition when one of these follows ("2 in the box", "7 in diameter")
 _IN_IS_PREPOSITION_BEFORE = frozenset("the a an each all total it its one his her this that".split()) | frozenset(DIM_NOUN)
+#: unit symbols that are units in an all-caps text only (see _unit_of)
+_CAPITALS = frozenset(("M", "G", "ST"))
+#: words that make the number after them negative ("minus 5 cm", as "-5 cm"); after "plus"
+#: ("plus or minus 2 mm") "minus" is a tolerance's, as before
+_SIGN_WORDS = frozenset(("minus", "negative"))
+_TON_KINDS = frozenset(("metric", "short", "long"))
 
 
 def _is_fraction_phrase(tok: Token) -> bool:
@@ -46,14 +60,23 @@ def _in_unit_compound(toks: list[Token], k: int) -> bool:
     return (toks[k].lower, nxt.lemma) in UNIT_COMPOUNDS or (toks[k].lower, nxt.lower) in UNIT_COMPOUNDS
 
 
-def _unit_of(tok: Token, prev: Token | None, nxt: Token | None, all_caps: bool) -> tuple[str, float] | None:
-    after_number = prev is not None and prev.tag == "CD"
+def _unit_of(toks: list[Token], i: int, all_caps: bool) -> tuple[str, float] | None:
+    tok, prev = toks[i], toks[i - 1] if i else None
+    nxt = toks[i + 1] if i + 1 < len(toks) else None
     if tok.text in _QUOTES:
         return unit_factor(tok.lower) if tok.lower in ("inch", "foot", "pound") else None
-    if tok.lower in ("in", "in.", "m", "g"):
-        if not after_number:
+    if tok.lower in AFTER_NUMBER_UNITS:
+        if prev is None or prev.tag != "CD":
             return None
-        if tok.text in ("M", "G"):
+        if tok.lower == "st" and prev.end == tok.start and prev.text.isdigit() and prev.text[-1:] == "1" \
+                and prev.text[-2:] != "11":
+            return None  # "1st", "21st": an ordinal (but "11st" is eleven stone)
+        if tok.lower.startswith("stone") and not any(t.lower in WEIGHT_WORDS for t in toks[max(0, i - 4):i - 1]) \
+                and (tok.lower == "stones" or nxt is not None and nxt.tag[:2] in ("NN", "JJ")):
+            # "a 3 stone ring", "a ring with 3 stones" count stones; the unit's plural is "stone"
+            # ("weighs 12 stone"), and "stones" is one only after a weight word ("weighs 3 stones")
+            return None
+        if tok.text in _CAPITALS:
             # the symbols are m and g; "M" and "G" are units only where the case says nothing,
             # in an all-caps text ("COFFEE BEANS 500G", "1.5 M LONG"), which reads as its lower
             # case would; elsewhere "64 G", "3M", "5G" are no metres or grams
@@ -64,7 +87,7 @@ def _unit_of(tok: Token, prev: Token | None, nxt: Token | None, all_caps: bool) 
     return unit_factor(tok.text)
 
 
-def _number_token(toks: list[Token], i: int, j: int, value: float) -> Token:
+def _number_token(toks: list[Token], i: int, j: int, value: float | None, tag: str = "CD") -> Token:
     if j == i + 1:  # one word: the token itself becomes the number (nothing else refers to it yet)
         tok = toks[i]
         tok.lower = tok.lemma = tok.facts.lower
@@ -72,11 +95,12 @@ def _number_token(toks: list[Token], i: int, j: int, value: float) -> Token:
         return tok
     text = " ".join([t.text for t in toks[i:j]])
     lower = text.lower()
-    return Token(text, lower, toks[i].start, toks[j - 1].end, FACTS[text], tag="CD", lemma=lower, value=value)
+    return Token(text, lower, toks[i].start, toks[j - 1].end, FACTS[text], tag=tag, lemma=lower, value=value)
 
 
 def merge_numbers(toks: list[Token]) -> list[Token]:
-    """Collapse number phrases into one CD token: "fifteen and half" -> CD(15.5), "an inch" -> CD(1) inch."""
+    """Collapse number phrases into one CD token: "fifteen and half" -> CD(15.5), "an inch" -> CD(1) inch;
+    also "metric tons" after a number into one word (a unit of lexicon.EXTRA_MASS_G)."""
     words = [t.lower for t in toks]
     out: list[Token] = []
     i, n = 0, len(toks)
@@ -84,7 +108,7 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
         w = words[i]
         facts = toks[i].facts
         if facts.may_start_number if facts.lower == w else MAY_START_NUMBER[w]:
-            if w in ("a", "an") and i + 1 < n and words[i + 1] not in ("in", "m", "g") \
+            if w in ("a", "an") and i + 1 < n and words[i + 1] not in AFTER_NUMBER_UNITS \
                     and unit_factor(toks[i + 1].text) and not _in_unit_compound(toks, i + 1):
                 out.append(_number_token(toks, i, i + 1, 1.0))
                 i += 1
@@ -99,9 +123,17 @@ def merge_numbers(toks: list[Token]) -> list[Token]:
                     count = read_number(words[:j - 1], i)
                     if count is not None and count[1] == j - 1:
                         value, j = count
+                if out and out[-1].lower in _SIGN_WORDS and "plus" not in words[max(0, i - 3):i - 1]:
+                    # "minus 5 cm" is "-5 cm" (dropped with a warning, measures.py), not 5 cm
+                    out.pop()
+                    i, value = i - 1, -abs(value)
                 out.append(_number_token(toks, i, j, value))
                 i = j
                 continue
+        if w in _TON_KINDS and i + 1 < n and words[i + 1] in ("ton", "tons") and out and out[-1].tag == "CD":
+            out.append(_number_token(toks, i, i + 2, None, "NN"))
+            i += 2
+            continue
         tok = toks[i]
         if tok.tag == "CD":  # "15.5.2019", a lone "HUNDRED": the tagger's CD, but no value we can read
             tok.tag = "NN"
@@ -125,9 +157,9 @@ def tag_units(toks: list[Token], all_caps: bool | None = None) -> None:
             continue
         prev = toks[i - 1] if i else None
         nxt = toks[i + 1] if i + 1 < n else None
-        if all_caps is None and tok.text in ("M", "G"):  # only these need it: decided once, when met
+        if all_caps is None and tok.text in _CAPITALS:  # only these need it: decided once, when met
             all_caps = " ".join([t.text for t in toks]).isupper()
-        u = _unit_of(tok, prev, nxt, bool(all_caps))
+        u = _unit_of(toks, i, bool(all_caps))
         if u is not None and _in_unit_compound(toks, i):
             continue  # "a foot pump": no unit, none to lend to "30 long" either
         if u is not None:
