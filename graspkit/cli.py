@@ -16,7 +16,7 @@ from .exceptions import GraspkitError
 COMMANDS: dict[str, tuple[str, str]] = {
     "parse": ("graspkit.parse.command", "parse an object description into features"),
     "match": ("graspkit.acquire_command", "recall the most similar knowledge-base objects"),
-    "plan": ("graspkit.plan", "description -> features -> object -> grasp class -> joint angles"),
+    "plan": ("graspkit.plan_command", "description -> features -> object -> grasp class -> joint angles"),
     "scrape": ("graspkit.scrape_command", "extract object facts from retailer product pages"),
     "kb": ("graspkit.kb_command", "knowledge-base maintenance (kb add)"),
 }

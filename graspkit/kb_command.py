@@ -9,8 +9,9 @@ canonical URL if it declares one), source_ref = the product name. The other feat
 ``--set`` (applied to every page given), then from the parser's imputation from the knowledge
 base's priors, then (unless ``--no-recall``) from the most similar knowledge-base object; all of
 them are listed in the row's ``annotated`` column. The rows are validated with the knowledge base
-before anything is written, and appended (the file is created if it does not exist). Pages that
-give no row are reported with the reason; the exit status is then 1.
+before anything is written, and appended; a file that does not exist is created with only the
+new rows (the shipped data/objects.csv is not copied into it), and the command says it created
+it. Pages that give no row are reported with the reason; the exit status is then 1.
 """
 
 from __future__ import annotations
@@ -32,13 +33,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add = sub.add_parser("add", help="append rows scraped from product pages to a knowledge-base CSV",
                          description="append rows scraped from product pages to a knowledge-base CSV")
     add.add_argument("pages", nargs="+", metavar="PAGE", help="saved HTML pages or http(s) URLs")
-    add.add_argument("--kb", required=True, type=Path, metavar="FILE", help="knowledge-base CSV to append to")
+    add.add_argument("--kb", required=True, type=Path, metavar="FILE",
+                     help="knowledge-base CSV to append to; a missing file is created with a header and only the "
+                          "new rows (nothing from data/objects.csv); its directory must exist")
     add.add_argument("--set", action="append", default=[], metavar="FEATURE=VALUE", dest="annotations",
                      help=f"annotate a feature the pages do not give (repeatable); features: {', '.join(FEATURES)}")
     add.add_argument("--no-recall", action="store_true",
                      help="do not fill features from the most similar knowledge-base object")
     add.add_argument("--dry-run", action="store_true", help="print the rows as CSV instead of writing them")
-    add.add_argument("--delay", type=delay_seconds, default=2.0, metavar="SECONDS", help="between requests to one site")
+    add.add_argument("--delay", type=delay_seconds, default=2.0, metavar="SECONDS",
+                     help="least time between two requests to one site (default %(default)g; robots.txt may ask more)")
 
 
 def parse_annotations(items: list[str]) -> dict[str, object]:
@@ -140,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.dry_run:
         check_target(args.kb)
     kb, exists, reference = _read_kb(args.kb)
+    new_file = not args.kb.exists()  # an existing empty file is appended to (it gets a header)
     builder = RowBuilder(kb, recall=not args.no_recall, reference=reference)
     fetcher = PoliteFetcher(delay_s=args.delay)
     rows, skipped = [], 0
@@ -172,5 +177,11 @@ def run(args: argparse.Namespace) -> int:
     for row in rows:
         note = f" (annotated: {row['annotated'].replace(';', ', ')})" if row["annotated"] else ""
         print(f"{verb} {row['id']}{note}", file=sys.stderr)
-    print(f"{verb} {len(rows)} row(s) to {args.kb}; {skipped} page(s) skipped", file=sys.stderr)
+    if new_file and rows:
+        total = f"{'would create' if args.dry_run else 'created'} {args.kb} with {len(rows)} row(s)"
+    elif new_file:
+        total = f"no row to add: {args.kb} {'would not be' if args.dry_run else 'not'} created"
+    else:
+        total = f"{verb} {len(rows)} row(s) to {args.kb}"
+    print(f"{total}; {skipped} page(s) skipped", file=sys.stderr)
     return 1 if skipped else 0

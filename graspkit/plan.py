@@ -1,9 +1,9 @@
-"""``graspkit plan``: the whole pipeline for one object description.
+"""The whole pipeline for one object description, behind ``graspkit plan`` (the command and
+its flags: `graspkit.plan_command`):
 
-    graspkit plan "a tennis ball"
-    graspkit plan --json "a steel water bottle about 21 cm tall and 7 cm across"
-    graspkit plan --jsonl < descriptions.txt
-    graspkit plan --simulate --preview grasp.html "a wooden block 5 x 4 x 3 cm"
+    from graspkit.plan import Planner, checked, readable, simulate
+    result = checked(Planner().plan("a tennis ball"))  # the class the planner predicts to hold
+    print(readable(result), simulate(result)["outcome"])
 
 Stages (paper Fig. 1): parse the description (`graspkit.parse`); recall the most similar
 knowledge-base object (`graspkit.acquire`, the Joint Probability Distance plus the noun phrase
@@ -27,16 +27,13 @@ Choices where the paper is silent:
 
 from __future__ import annotations
 
-import argparse
 import functools
-import json
-import sys
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from .exceptions import GraspkitError
 from .features import DIMENSIONS, FEATURES, ObjectFeatures, sort_dimensions
 from .taxonomy import CLASSES, by_probability, split
 
@@ -152,54 +149,53 @@ def readable(result: PlanResult) -> str:
                      + (f"; d_o {t.d_o_mm:.0f} mm is outside the class's usable range (above it the closure "
                         f"is extrapolated, below it {below})" if t.clamped else ""))
     elif result.trajectory_error:
-        lines.append(f"closure: {result.trajectory_error}")
+        lines.append(f"closure: {closure_summary(result.trajectory_error, result.hand_dims_cm)}")
     if result.simulation is not None:
         sim = result.simulation
         lines.append(f"simulation: {sim['outcome']} (lift {sim['lift_cm']:.1f} cm, slip {sim['slip_cm']:.1f} cm"
                      + (f"; {sim['detail']}" if sim["detail"] else "") + ")")
-        if sim.get("outside_evaluated_range"):
+        if sim.get("outside_evaluated_range") and not sim.get("paper_object"):
             lines.append(f"warning: the object is outside what notebook 07 evaluates ({sim['outside_evaluated_range']}); "
                          "its success rates do not cover it")
     lines.extend(f"note: {n}" for n in result.notes)
     return "\n".join(lines)
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("text", nargs="?", help="the object description or label (omit with --jsonl)")
-    out = parser.add_mutually_exclusive_group()
-    out.add_argument("--json", action="store_true", help="print one JSON object")
-    out.add_argument("--jsonl", action="store_true", help="one description per line on stdin, one JSON object per line out")
-    parser.add_argument("--simulate", action="store_true", help="execute the grasp in pybullet and report the outcome")
-    parser.add_argument("--preview", metavar="FILE.html", help="write a meshcat preview of the final grasp")
-    parser.add_argument("--seed", type=_seed, default=None, help="with --simulate, the trial's seed (default 0)")
-    parser.add_argument("--kb", metavar="FILE.csv", help="recall objects from this knowledge base (e.g. one grown with "
-                                                          "`graspkit kb add`) instead of data/objects.csv")
-    parser.add_argument("--census", metavar="FILE.csv",
-                        help="with --simulate, execute the class a success model fitted on this class census predicts "
-                             "most likely to hold (notebook 07 writes figures/07_robot_trials_census.csv) instead of "
-                             "the most probable class the planner's check passes")
+_SIZE_REASON = re.compile(r"class (?P<cls>[\w.]+) closes on (?P<dim>\w+) sizes up to (?P<hi>\d+) mm; "
+                          r"this object's is (?P<size>\d+) mm")
+_NO_CLASS = "no class can close on this object: "
 
 
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{value} is negative: seeds are whole numbers >= 0")
-    return value
-
-
-def _writable_file(path: str, what: str) -> None:
-    """Refuse, before any planning, an output path that cannot be written."""
-    from pathlib import Path
-
-    target = Path(path)
-    if target.is_dir():
-        raise GraspkitError(f"{what} {path}: is a directory, not a file")
-    parent = target.parent
-    if parent.exists() and not parent.is_dir():
-        raise GraspkitError(f"{what} {path}: {parent} is not a directory")
+def closure_summary(error: str, dims_cm: tuple[float, ...]) -> str:
+    """A short readable form of a plan's trajectory_error (``--json`` keeps the full text):
+    when no class can close on the object, the object's size and the largest size each grasp
+    type closes on, rather than nine reasons that repeat the dimensions."""
+    if not error.startswith(_NO_CLASS):
+        return error if len(error) <= 300 else error[:299] + "…"
+    classes = "|".join(re.escape(c) for c in CLASSES)
+    reasons = re.split(rf"; (?=(?:{classes}): )", error[len(_NO_CLASS):])
+    largest: dict[str, int] = {}  # grasp type -> the largest size one of its classes closes on [mm]
+    sizes, other = [], []
+    for reason in reasons:
+        m = _SIZE_REASON.search(reason)
+        if m is None:
+            other.append(reason)
+            continue
+        kind = split(m["cls"]).type if m["cls"] in CLASSES else m["cls"]
+        largest[kind] = max(largest.get(kind, 0), int(m["hi"]))
+        sizes.append(int(m["size"]))
+    obj = " x ".join(f"{d:g}" for d in dims_cm) + " cm"
+    span = "" if not sizes else f"{min(sizes)} mm" if min(sizes) == max(sizes) else f"{min(sizes)}-{max(sizes)} mm"
+    parts = [f"no class can close on this object ({obj}" + (f"; {span} across the classes' grasp dimensions" if span
+                                                             else "") + ")"]
+    if largest:
+        ranked = sorted(largest.items(), key=lambda kv: -kv[1])
+        parts.append("the largest sizes the grasp types close on: "
+                     + ", ".join(f"{kind} {hi}" for kind, hi in ranked) + " mm")
+    if other:
+        shown = "; ".join(r if len(r) <= 120 else r[:119] + "…" for r in other[:2])
+        parts.append(shown + (f"; and {len(other) - 2} more" if len(other) > 2 else ""))
+    return "; ".join(parts) + " (every class's reason: --json, trajectory_error)"
 
 
 def _believed_object(result: PlanResult) -> dict[str, Any]:
@@ -275,7 +271,9 @@ def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
     """Execute a plan in pybullet (`graspkit.sim.run_trial`) on the object the plan believes in
     (`_believed_object`). Deterministic for a seed (the placement error is drawn per seed and
     matched object); failures are outcomes."""
-    from .sim import TrialSpec, eligibility, run_trial
+    from .labels import load_labels
+    from .sim import TrialSpec, run_trial, study
+    from .sim.batch import ineligibility_reasons
 
     believed = _believed_object(result)
     spec = TrialSpec.from_features(str(result.match.get("id")), believed, result.grasp_class,
@@ -288,64 +286,7 @@ def simulate(result: PlanResult, seed: int = 0) -> dict[str, Any]:
             "stopped_by_fsr": out.stopped_by_fsr, "held_by": list(out.held_by),
             "sim_time_s": round(out.sim_time_s, 3), "wall_time_s": round(out.wall_time_s, 3),
             "grasp_angles_rad": [round(float(a), 5) for a in out.grasp_angles_rad],
-            # notebook 07's success rates do not cover such objects (graspkit.sim.batch.eligibility)
-            "outside_evaluated_range": eligibility(believed) or None}
-
-
-def _one(planner: Planner, text: str, args: argparse.Namespace) -> PlanResult:
-    result = planner.plan(text)
-    if args.simulate:
-        result = selected(result, args.census) if args.census else checked(result)
-        result = PlanResult(**{**result.__dict__, "simulation": simulate(result, args.seed or 0)})
-    return result
-
-
-def run(args: argparse.Namespace) -> int:
-    if args.jsonl == (args.text is not None):
-        raise GraspkitError("give one description as TEXT, or --jsonl with descriptions on stdin")
-    if args.census and not args.simulate:
-        raise GraspkitError("--census chooses the class to execute: it needs --simulate")
-    if args.seed is not None and not args.simulate:
-        raise GraspkitError("--seed is the trial's seed: it needs --simulate")
-    if args.preview and args.jsonl:
-        raise GraspkitError("--preview writes one file: give one description as TEXT, not --jsonl")
-    if args.preview:
-        _writable_file(args.preview, "--preview")
-    if args.census:
-        _success_model(args.census)  # a bad census file is reported before any planning
-    if args.kb:
-        from .kb import load_kb
-
-        planner = Planner(kb=load_kb(args.kb))
-    else:
-        planner = Planner()
-    if not args.jsonl:
-        result = _one(planner, args.text, args)
-        print(json.dumps(result.to_json()) if args.json else readable(result), flush=True)  # before the preview can fail
-        if args.preview:
-            from . import viz
-
-            # the executed grasp when simulated, else the planned closure's final pose
-            angles = (result.simulation or {}).get("grasp_angles_rad") or None
-            try:
-                viz.export_html(args.preview, angles, grasp_class=result.grasp_class, dims_cm=result.hand_dims_cm)
-            except OSError as exc:
-                raise GraspkitError(f"--preview {args.preview}: {exc.strerror or exc}") from None
-            finally:
-                viz.shutdown()
-        return 0
-    status = 0
-    from .textio import stdin_lines  # undecodable bytes must not lose the batch
-    for lineno, line in enumerate(stdin_lines("plan"), 1):
-        text = line.rstrip("\n")
-        try:
-            out = _one(planner, text, args).to_json()
-        except GraspkitError as exc:
-            print(f"graspkit plan: line {lineno}: {exc}", file=sys.stderr)
-            out, status = {"query": text, "error": str(exc)}, max(status, 2)
-        except Exception as exc:  # a bug on one line must not lose the lines after it
-            msg = f"internal error: {type(exc).__name__}: {exc}"
-            print(f"graspkit plan: line {lineno}: {msg}", file=sys.stderr)
-            out, status = {"query": text, "error": msg}, 3  # 3: a bug, 2: bad input
-        print(json.dumps(out), flush=True)
-    return status
+            # notebook 07's knowledge-base rates do not cover such objects (graspkit.sim.batch.eligibility),
+            # but its trials of the paper's 10 objects cover those, whatever their size or rigidity
+            "outside_evaluated_range": "; ".join(ineligibility_reasons(believed)) or None,
+            "paper_object": str(result.match.get("id")) in study.paper10_ids(load_labels())}

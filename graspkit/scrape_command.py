@@ -7,7 +7,12 @@
 JSON keys: page, url, is_product, name, a_cm, b_cm, c_cm (cm, sorted), mass_g, material, found
 (each field's value, source: json-ld/microdata/rdfa/table/text/heading/title, raw text and
 label), conflicts (a less trusted source that disagrees), missing ({field: reason}), notes.
-A page that cannot be read at all gives {"page": ..., "error": ...} and exit status 2.
+
+Exit status: 0 when every page gave at least one fact (name, dimensions, mass or material);
+1 when a page is HTML but gives none (e.g. not a product page): its result is still printed,
+and stderr names the page and the reason; 2 when a page cannot be read as a page at all (no
+such file, a bad URL, a failed fetch, an empty file, one that is not HTML): it gives
+{"page": ..., "error": ...} and stderr names it. The other pages are scraped all the same.
 """
 
 from __future__ import annotations
@@ -41,7 +46,29 @@ def timeout_seconds(text: str) -> float:
     return _seconds(text, zero_ok=False)
 
 
+EXIT_STATUS = ("exit status: 0 every page gave a fact; 1 some page is HTML but gives no fact (its result is "
+               "printed all the same); 2 some page cannot be read as an HTML page (missing, empty or not HTML, "
+               "a bad URL or fetch); the other pages are scraped all the same")
+
+#: what `graspkit.scrape.extract` reports for a page whose bytes are no HTML page at all
+NOT_A_PAGE = ("empty page", "not an HTML document")
+
+
+def not_a_page(result) -> str | None:
+    """Why a scraped page is no HTML page at all (empty, binary, no markup), or None."""
+    if result.is_product or not result.notes:
+        return None
+    problem = result.notes[-1]
+    return problem if problem.startswith(NOT_A_PAGE) else None
+
+
+def nothing_found(result) -> bool:
+    """Whether a page gave none of the facts the scraper looks for."""
+    return all(getattr(result, f) is None for f in ("name", "dimensions", "mass_g", "material"))
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.epilog = EXIT_STATUS
     parser.add_argument("pages", nargs="+", metavar="FILE_OR_URL", help="saved HTML pages or http(s) URLs")
     parser.add_argument("--json", action="store_true", help="one JSON object per page, one per line")
     parser.add_argument("--delay", type=delay_seconds, default=2.0, metavar="SECONDS",
@@ -85,12 +112,19 @@ def run(args: argparse.Namespace) -> int:
     for page in args.pages:
         try:
             result = scrape(page, fetcher=fetcher)
+            problem = not_a_page(result)
+            if problem:
+                raise GraspkitError(f"{page}: {problem}")
         except GraspkitError as exc:
             status = 2
             print(f"graspkit scrape: error: {exc}", file=sys.stderr)
             if args.json:
                 out.write(json.dumps({"page": page, "error": str(exc)}, ensure_ascii=False) + "\n")
             continue
+        if nothing_found(result):
+            why = next((m.reason for m in result.missing), "no name, dimensions, weight or material found")
+            print(f"graspkit scrape: {page}: nothing found: {why}", file=sys.stderr)
+            status = max(status, 1)
         out.write((json.dumps(_tidy(result.to_dict()), ensure_ascii=False, allow_nan=False) if args.json
                    else summary(result)) + "\n")
     out.flush()

@@ -15,10 +15,11 @@ PAGES = Path(__file__).parent / "pages"
 def test_add_creates_then_appends_and_the_file_stays_valid(tmp_path, capsys):
     kb = tmp_path / "objects.csv"
     assert main(["kb", "add", str(PAGES / "shopify_jsonld_cm.html"), "--kb", str(kb)]) == 0
+    assert f"created {kb} with 1 row(s)" in capsys.readouterr().err  # not silently a one-row knowledge base
     assert main(["kb", "add", str(PAGES / "ikea_bowl.html"), str(PAGES / "empty.html"), "--kb", str(kb),
                  "--set", "texture=smooth"]) == 1  # the empty page is skipped
     err = capsys.readouterr().err
-    assert "empty.html: skipped: empty page" in err and "added 1 row(s)" in err
+    assert "empty.html: skipped: empty page" in err and f"added 1 row(s) to {kb}" in err and "created" not in err
     frame = load_kb(kb)
     assert list(frame.columns) == list(KB_COLUMNS) and len(frame) == 2
     board, bowl = frame.iloc[0], frame.iloc[1]
@@ -44,7 +45,24 @@ def test_dry_run_writes_nothing(tmp_path, capsys):
     kb = tmp_path / "objects.csv"
     assert main(["kb", "add", str(PAGES / "amazon_mouse.html"), "--kb", str(kb), "--dry-run"]) == 0
     assert not kb.exists()
-    assert capsys.readouterr().out.startswith(",".join(KB_COLUMNS))
+    captured = capsys.readouterr()
+    assert captured.out.startswith(",".join(KB_COLUMNS)) and f"would create {kb} with 1 row(s)" in captured.err
+
+
+def test_no_row_creates_no_file_and_says_so(tmp_path, capsys):
+    kb = tmp_path / "objects.csv"
+    assert main(["kb", "add", str(PAGES / "empty.html"), "--kb", str(kb)]) == 1
+    assert f"no row to add: {kb} not created" in capsys.readouterr().err and not kb.exists()
+
+
+def test_help_says_a_missing_file_is_created_and_shows_the_delay_default():
+    from graspkit.cli import build_parser
+
+    kb = next(a for a in build_parser()._actions if a.dest == "command").choices["kb"]
+    add = next(a for a in kb._actions if a.dest == "kb_action").choices["add"]
+    text = " ".join(add.format_help().split())
+    assert "a missing file is created with a header and only the new rows" in text
+    assert "(default 2;" in text
 
 
 def test_appending_keeps_the_existing_rows_byte_for_byte(tmp_path):

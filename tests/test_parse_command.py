@@ -26,11 +26,12 @@ def test_json(capsys):
 def test_jsonl_keeps_order_and_blank_lines(monkeypatch, capsys):
     lines = "a mug 9 cm tall\n\n15 x 8 x 2 cm box\n\xff bad bytes 3 kg\n".encode("utf-8", "surrogateescape")
     monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BytesIO(lines + b"\xff\xfe\n")))
-    assert main(["parse", "--jsonl"]) == 0
+    assert main(["parse", "--jsonl"]) == 2  # the blank line
     rows = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert len(rows) == 5
-    assert rows[0]["label"] == "mug" and rows[1]["label"] is None and rows[2]["a_cm"] == 15.0
-    assert all(tuple(r) == JSON_KEYS for r in rows)
+    assert rows[0]["label"] == "mug" and rows[2]["a_cm"] == 15.0
+    assert rows[1] == {"query": "", "error": "empty description: nothing to parse"}
+    assert all(tuple(r) == JSON_KEYS for i, r in enumerate(rows) if i != 1)
 
 
 def test_usage_errors(capsys, monkeypatch):
@@ -56,13 +57,24 @@ def test_warnings_go_to_stderr_in_every_mode(capsys):
     assert tuple(json.loads(captured.out)) == JSON_KEYS and "1.000,5 g" in captured.err
 
 
-def test_jsonl_blank_lines_warn_with_their_line_number(monkeypatch, capsys):
+def test_jsonl_blank_lines_are_error_objects_with_their_line_number(monkeypatch, capsys):
+    # as in graspkit match/plan --jsonl: the line gets {"query", "error"}, the rest are parsed, status 2
     monkeypatch.setattr(sys, "stdin", io.StringIO("a mug 9 cm tall\n\n   \na cup 200 g\n"))
-    assert main(["parse", "--jsonl"]) == 0
+    assert main(["parse", "--jsonl"]) == 2
     captured = capsys.readouterr()
     rows = [json.loads(line) for line in captured.out.splitlines()]
-    assert [r["label"] for r in rows] == ["mug", None, None, "cup"]
-    assert "line 2: warning: no text to parse" in captured.err and "line 3: warning" in captured.err
+    assert [r.get("label") for r in rows] == ["mug", None, None, "cup"]
+    assert [r.get("query") for r in rows[1:3]] == ["", "   "] and all("error" in r for r in rows[1:3])
+    assert "line 2: empty description: nothing to parse" in captured.err and "line 3: empty description" in captured.err
+
+
+def test_an_empty_description_is_an_error_as_in_match_and_plan(capsys):
+    for text in ("", "   ", "\t\n"):
+        assert main(["parse", text]) == 2
+        captured = capsys.readouterr()
+        assert "graspkit parse: error: empty description: nothing to parse" in captured.err and captured.out == ""
+        assert main(["parse", "--json", text]) == 2
+        assert capsys.readouterr().out == ""
 
 
 def test_jsonl_non_utf8_stdin_gives_no_surrogates():

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from graspkit.plan import Planner
+from graspkit.plan import Planner, PlanResult
 from graspkit.taxonomy import CLASSES
 
 CALCULATOR = ("A scientific calculator with plastic body. It is about fifteen and half centimeters long, "
@@ -85,6 +85,23 @@ def test_simulated_plan_is_deterministic_and_reports_an_outcome(planner):
     assert first == second and first["outcome"] in OUTCOMES
 
 
+def test_the_range_warning_lists_every_reason_and_spares_the_papers_objects(planner):
+    """The tennis ball is squeezable, outside the knowledge-base sweep, but one of the paper's 10
+    objects, which notebook 07 evaluates: no warning. An object outside the sweep for several
+    reasons gets all of them."""
+    from graspkit.plan import readable, simulate
+
+    ball = planner.plan("a tennis ball")
+    sim = simulate(ball)
+    assert sim["paper_object"] and "rigid" in sim["outside_evaluated_range"]
+    assert "outside what notebook 07 evaluates" not in readable(PlanResult(**{**ball.__dict__, "simulation": sim}))
+    bar = planner.plan("a 2 ft long steel bar weighing 3 lb")
+    sim = simulate(bar)
+    text = readable(PlanResult(**{**bar.__dict__, "simulation": sim}))
+    assert not sim["paper_object"] and "longer" in sim["outside_evaluated_range"]
+    assert "heavier" in sim["outside_evaluated_range"] and "outside what notebook 07 evaluates" in text
+
+
 def test_preview_file_written(tmp_path):
     out = tmp_path / "grasp.html"
     run = subprocess.run([sys.executable, "-m", "graspkit", "plan", "--json", "--preview", str(out), "a stapler"],
@@ -118,7 +135,8 @@ def test_a_census_trained_success_model_chooses_the_class_to_execute(planner, tm
 
     from graspkit.exceptions import GraspkitError
     from graspkit.kb import load_kb
-    from graspkit.plan import add_arguments, run, selected
+    from graspkit.plan import selected
+    from graspkit.plan_command import add_arguments, run
     from graspkit.sim import selection
 
     kb = load_kb().set_index("id")
@@ -155,9 +173,11 @@ def test_the_success_models_choice_says_when_no_class_can_be_planned(planner, mo
 
 
 def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
-    from graspkit import plan
+    from graspkit import plan, plan_command
 
     class Result:
+        trajectory, trajectory_error, hand_dims_cm = object(), None, (1.0, 1.0, 1.0)
+
         def __init__(self, text):
             self.text = text
 
@@ -170,11 +190,11 @@ def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
         return Result(text)
 
     monkeypatch.setattr(plan, "Planner", lambda: None)
-    monkeypatch.setattr(plan, "_one", one)
+    monkeypatch.setattr(plan_command, "_one", one)
     monkeypatch.setattr(sys, "stdin", io.StringIO("first\nbad\nlast\n"))
     args = argparse.Namespace(jsonl=True, text=None, census=None, simulate=False, preview=None, json=True, seed=None,
                               kb=None)
-    assert plan.run(args) == 3
+    assert plan_command.run(args) == 3
     out, err = capsys.readouterr()
     rows = [json.loads(x) for x in out.splitlines()]
     assert [r["query"] for r in rows] == ["first", "bad", "last"] and "grasp_class" in rows[2]
@@ -187,6 +207,10 @@ def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
     (["--jsonl", "--preview", "x.html"], "--preview writes one file"),
     (["--preview", "{tmp}", "a stapler"], "is a directory, not a file"),
     (["--preview", "{tmp}/file.txt/x.html", "a stapler"], "is not a directory"),
+    # unwritable: reported before planning, not after a 10 s simulation
+    (["--simulate", "--preview", "/proc/version", "a tennis ball"], "--preview /proc/version: cannot be written"),
+    (["--simulate", "--preview", "/proc/nope/grasp.html", "a tennis ball"],
+     "--preview /proc/nope/grasp.html: cannot create its directory /proc/nope"),
     (["--simulate", "--census", "{tmp}/absent.csv", "a stapler"], "no such file"),
 ])
 def test_cli_flags_are_checked_before_any_planning(tmp_path, argv, words):
@@ -238,3 +262,69 @@ def test_the_readable_plan_says_a_closure_finishes_head_on(planner):
     assert "head-on finish" in text and "stops at the pads' face-on contact" in text  # 10 mm: below rp.b's range
     assert "closes fully" not in text
     assert "head-on" not in readable(replace(result, trajectory=plan_closure("rp.b", (8.0, 4.0, 1.5))))
+
+
+def test_the_preview_check_leaves_nothing_behind(tmp_path):
+    """The writability probe creates the file's directories and the file, then removes them:
+    a run that fails after the check (here: a missing --kb) leaves no trace; an existing file
+    keeps its bytes."""
+    new = tmp_path / "new" / "sub" / "grasp.html"
+    kept = tmp_path / "kept.html"
+    kept.write_text("keep me")
+    for preview in (new, kept):
+        out = subprocess.run([sys.executable, "-m", "graspkit", "plan", "--preview", str(preview), "--kb",
+                              str(tmp_path / "absent.csv"), "a stapler"], capture_output=True, text=True)
+        assert out.returncode == 2 and "absent.csv" in out.stderr, out.stderr
+    assert not (tmp_path / "new").exists() and kept.read_text() == "keep me"
+
+
+def test_preview_help_says_directories_are_created():
+    from graspkit.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    text = " ".join(sub.choices["plan"].format_help().split())
+    assert "missing parent directories are created" in text
+    assert "4 no executable grasp" in text and "the worst over the lines" in text
+
+
+BIG_BOX = "a cardboard box 60 x 50 x 40 cm"
+
+
+def _run_plan(monkeypatch, planner, argv, stdin=None):
+    from graspkit import plan, plan_command
+
+    monkeypatch.setattr(plan, "Planner", lambda: planner)  # the module's planner: no reload per run
+    if stdin is not None:
+        monkeypatch.setattr(sys, "stdin", io.StringIO(stdin))
+    parser = argparse.ArgumentParser()
+    plan_command.add_arguments(parser)
+    return plan_command.run(parser.parse_args(argv))
+
+
+def test_no_class_can_close_is_a_short_line_and_exit_status_4(planner, monkeypatch, capsys):
+    from graspkit.plan import readable
+    from graspkit.plan_command import NO_GRASP
+
+    result = planner.plan(BIG_BOX)
+    assert result.trajectory is None and len(result.trajectory_error) > 1000  # every class's reason, in --json
+    line = next(x for x in readable(result).splitlines() if x.startswith("closure:"))
+    assert len(line) < 300, line
+    assert "60 x 50 x 40 cm" in line and "wc 85" in line and "--json" in line
+    assert NO_GRASP == 4 and _run_plan(monkeypatch, planner, [BIG_BOX]) == 4
+    assert _run_plan(monkeypatch, planner, ["--json", BIG_BOX]) == 4
+    out, err = capsys.readouterr()
+    j = json.loads(out.splitlines()[-1])
+    assert j["trajectory"] is None and j["trajectory_error"] == result.trajectory_error  # the full text
+    assert "no executable grasp" in err
+    assert _run_plan(monkeypatch, planner, ["a tennis ball"]) == 0
+
+
+def test_jsonl_no_grasp_lines_stream_on_and_the_worst_status_wins(planner, monkeypatch, capsys):
+    assert _run_plan(monkeypatch, planner, ["--jsonl"], f"{BIG_BOX}\na tennis ball\n") == 4
+    out, err = capsys.readouterr()
+    rows = [json.loads(x) for x in out.splitlines()]
+    assert [r["query"] for r in rows] == [BIG_BOX, "a tennis ball"]
+    assert rows[0]["trajectory"] is None and rows[1]["trajectory"] is not None
+    assert "line 1: no executable grasp" in err
+    assert _run_plan(monkeypatch, planner, ["--jsonl"], f"{BIG_BOX}\n\n") == 2  # bad input outranks no grasp
+    assert len(capsys.readouterr().out.splitlines()) == 2

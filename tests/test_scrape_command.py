@@ -14,7 +14,7 @@ PAGES = Path(__file__).parent / "pages"
 
 def test_json_gives_one_object_per_page_with_sources_and_gaps(capsys):
     pages = [PAGES / "walmart_conflict.html", PAGES / "ikea_box.html", PAGES / "empty.html"]
-    assert main(["scrape", "--json", *map(str, pages)]) == 0
+    assert main(["scrape", "--json", *map(str, pages)]) == 2  # the empty page is no page
     lines = capsys.readouterr().out.splitlines()
     assert len(lines) == 3
     colander, box, empty = (json.loads(line) for line in lines)
@@ -24,7 +24,7 @@ def test_json_gives_one_object_per_page_with_sources_and_gaps(capsys):
     assert [c["field"] for c in colander["conflicts"]] == ["mass_g"]
     assert box["a_cm"] == 45 and box["mass_g"] is None and "package" in box["missing"]["mass_g"]
     assert box["found"]["package_mass_g"]["value"] == 530
-    assert empty["is_product"] is False and empty["missing"]["name"] == "empty page"
+    assert empty == {"page": str(pages[2]), "error": f"{pages[2]}: empty page"}
 
 
 def test_summary_names_sources_conflicts_and_missing_fields(capsys):
@@ -71,3 +71,28 @@ def test_json_numbers_carry_no_conversion_noise(capsys):
     assert main(["scrape", "--json", str(PAGES / "amazon_water_bottle.html")]) == 0
     out = capsys.readouterr().out
     assert json.loads(out)["a_cm"] == 27.432 and "27.432000000000002" not in out  # 10.8 in x 2.54
+
+
+def test_a_file_that_is_not_html_is_an_error_naming_it(capsys, tmp_path):
+    text, binary = tmp_path / "notes.txt", tmp_path / "photo.jpg"
+    text.write_text("a plain text file, 20 x 10 x 5 cm\n")
+    binary.write_bytes(bytes(range(256)) * 4)
+    for path, problem in [(text, "not an HTML document (no markup)"), (binary, "not an HTML document (")]:
+        assert main(["scrape", str(path)]) == 2
+        captured = capsys.readouterr()
+        assert f"graspkit scrape: error: {path}: {problem}" in captured.err and captured.out == ""
+        assert main(["scrape", "--json", str(path), str(PAGES / "amazon_mouse.html")]) == 2
+        first, second = (json.loads(line) for line in capsys.readouterr().out.splitlines())
+        assert first["page"] == str(path) and first["error"].startswith(f"{path}: {problem}")
+        assert second["name"] == "Logi Wireless Mouse M185, Compact, Grey"
+
+
+def test_an_html_page_that_gives_nothing_exits_1_and_is_still_shown(capsys):
+    blog = PAGES / "non_product_blog.html"
+    assert main(["scrape", "--json", str(blog), str(PAGES / "amazon_mouse.html")]) == 1
+    captured = capsys.readouterr()
+    first = json.loads(captured.out.splitlines()[0])
+    assert first["is_product"] is False and first["missing"]["name"].startswith("not a product page")
+    assert f"graspkit scrape: {blog}: nothing found: not a product page" in captured.err
+    assert main(["scrape", str(blog), str(PAGES / "missing.html")]) == 2  # an unreadable page outranks it
+    assert main(["scrape", str(PAGES / "spa_shell.html")]) == 0  # a name alone is a fact
