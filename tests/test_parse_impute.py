@@ -63,6 +63,20 @@ def test_impute_size_from_mass_and_light_heavy():
     assert default.mass_g == pytest.approx(50 * 0.5, rel=0.01)
 
 
+def test_a_stated_mass_sizes_the_missing_dimensions_too():
+    """A long metal object of 20 cm and 8 g (density prior 2 g/cm³: 4 cm³) cannot be 2 x 2 cm
+    across as the ratios alone say (80 cm³): b and c shrink together to a b c = m / rho."""
+    p = priors_from_kb(toy_kb())
+    f, names = impute(ObjectFeatures(a_cm=20.0, mass_g=8.0, shape="long", material="metal"), p)
+    assert f.a_cm * f.b_cm * f.c_cm * 2.0 == pytest.approx(8.0, rel=0.02)
+    assert f.b_cm == pytest.approx(f.c_cm) and names[:2] == ("b_cm", "c_cm")
+    two = impute(ObjectFeatures(a_cm=20.0, b_cm=2.0, mass_g=8.0, shape="long", material="metal"), p)[0]
+    assert two.c_cm == pytest.approx(0.1)  # the one missing dimension takes the whole volume
+    # a stated mass too heavy for the stated length: b grows, but never past a
+    heavy = impute(ObjectFeatures(a_cm=5.0, mass_g=5000.0, shape="long", material="metal"), p)[0]
+    assert heavy.a_cm >= heavy.b_cm >= heavy.c_cm and heavy.b_cm == pytest.approx(5.0)
+
+
 def test_nothing_stated_nothing_imputed():
     f, names = impute(ObjectFeatures(), priors_from_kb(toy_kb()))
     assert f == ObjectFeatures() and names == ()

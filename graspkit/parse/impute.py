@@ -3,7 +3,10 @@
 "The rule itself was derived from the priors in the data." The priors are medians computed
 from `data/objects.csv` by `priors_from_kb` (cached), never typed in:
 
-- dimensions: per-shape median ratios b/a and c/b of the objects whose size was measured;
+- dimensions: per-shape median ratios b/a and c/b of the objects whose size was measured; when
+  the mass is stated, the missing dimensions are then scaled together so that the object's
+  effective density m / (a b c) is the mass prior's median (below), as when only a mass is
+  stated (our extension: the paper derives missing dimensions from the stated ones only);
 - mass: per-material (else per-shape, else overall) quartiles of the effective density
   m / (a b c) of measured objects; "light" takes the lower quartile, "heavy" the upper;
 - shape, when all three dimensions are stated: the shape whose median (log b/a, log c/b) is
@@ -164,6 +167,16 @@ def impute(stated: ObjectFeatures, priors: Priors, mass_hint: str | None = None
         volume = m / _density(priors, stated.material, shape, None)
         a = (volume / (r_ba * r_ba * r_cb)) ** (1 / 3)
     a, b, c = _fill_dims(a, b, c, r_ba, r_cb)
+    missing = [k for k, v in enumerate((stated.a_cm, stated.b_cm, stated.c_cm)) if v is None]
+    if m is not None and 0 < len(missing) < 3 and None not in (a, b, c):
+        # a stated mass sizes the missing dimensions too: scaled together (keeping the prior
+        # proportions between them) until a b c = m / rho, as the size-from-mass rule above;
+        # the ratios alone would make "a 6 inch steel ruler weighing 1 oz" 8.5 x 6.4 cm across
+        dims = [a, b, c]
+        scale = (m / _density(priors, stated.material, shape, None) / (a * b * c)) ** (1 / len(missing))
+        for k in missing:
+            dims[k] *= scale
+        a, b, c = dims  # the order a >= b >= c is restored below, against the stated ones
     if m is None and None not in (a, b, c):
         m = _density(priors, stated.material, shape, mass_hint) * a * b * c
     filled: dict[str, Any] = {}
