@@ -22,7 +22,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None, *, lazy: bool = False) -> argparse.ArgumentParser:
+    """The whole command line. ``lazy``: import only the module of the command ``only`` (None:
+    none), so that ``graspkit --help`` or ``graspkit kb ...`` does not pay for the parser's
+    nltk (about 2 s); the other commands are listed all the same."""
     from . import __version__
 
     parser = argparse.ArgumentParser(prog="graspkit", description="Knowledge-augmented dexterous grasping for the AR10 hand: "
@@ -30,6 +33,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"graspkit {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (module_name, help_text) in COMMANDS.items():
+        if lazy and name != only:
+            sub.add_parser(name, help=help_text, description=help_text)
+            continue
         try:
             module = importlib.import_module(module_name)
         except ModuleNotFoundError as exc:
@@ -44,7 +50,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    command = next((a for a in argv if not a.startswith("-")), None)  # the top level takes no values
+    args = build_parser(command, lazy=True).parse_args(argv)
     try:
         return int(args._run(args) or 0)
     except GraspkitError as exc:

@@ -87,7 +87,8 @@ class Planner:
         acquired = ObjectFeatures.from_mapping(self.kb.loc[best["id"]])
         probabilities = self.model.predict_proba([acquired])[0]
         dims, notes = hand_dimensions(parsed.stated, acquired)
-        notes = tuple(f"parser: {w}" for w in parsed.warnings) + notes  # e.g. an implausible size it dropped
+        notes = (tuple(f"parser: {w}" for w in parsed.warnings)  # e.g. an implausible size it dropped
+                 + notes + stated_mismatch(parsed.stated, acquired))
         order = by_probability(probabilities)
         chosen, chosen_by, traj, error = order[0], "argmax", None, None
         if trajectory:
@@ -123,6 +124,34 @@ def hand_dimensions(stated: ObjectFeatures, acquired: ObjectFeatures) -> tuple[t
     # the values, not the slots: a stated 0.1 cm may end up the thinnest side among acquired ones
     told = " and ".join(f"{v:g}" for v in stated_values)
     return (a, b, c), (f"{size}: {told} cm as stated, the rest from the acquired object",)
+
+
+#: a stated size or mass this many times the recalled object's (or less by as much) is flagged
+MISMATCH_FACTOR = 2.0
+
+
+def stated_mismatch(stated: ObjectFeatures, acquired: ObjectFeatures) -> tuple[str, ...]:
+    """Notes on the stated sizes and mass that the recalled object contradicts (a factor of
+    `MISMATCH_FACTOR` or more): the recall may then be another object, whose features the plan
+    uses for everything the description leaves out. A stated size is compared with the
+    recalled object's nearest dimension, since a description's "long" or "wide" need not be
+    the knowledge base's a or b."""
+    recalled = [getattr(acquired, d) for d in DIMENSIONS]
+    out = []
+    for d in DIMENSIONS:
+        value = getattr(stated, d)
+        known = [r for r in recalled if r]
+        if value is None or value <= 0 or not known:
+            continue
+        nearest = min(known, key=lambda r: abs(np.log(value / r)))
+        if max(value / nearest, nearest / value) >= MISMATCH_FACTOR:
+            out.append(f"the stated {value:g} cm is {value / nearest:.2g} times the recalled object's nearest "
+                       f"dimension ({nearest:g} cm): the recall may be another object")
+    if stated.mass_g and acquired.mass_g and max(stated.mass_g / acquired.mass_g,
+                                                  acquired.mass_g / stated.mass_g) >= MISMATCH_FACTOR:
+        out.append(f"the stated {stated.mass_g:g} g is {stated.mass_g / acquired.mass_g:.2g} times the recalled "
+                   f"object's {acquired.mass_g:g} g: the recall may be another object")
+    return tuple(out)
 
 
 def _public_match(record: dict[str, Any]) -> dict[str, Any]:

@@ -328,3 +328,16 @@ def test_jsonl_no_grasp_lines_stream_on_and_the_worst_status_wins(planner, monke
     assert "line 1: no executable grasp" in err
     assert _run_plan(monkeypatch, planner, ["--jsonl"], f"{BIG_BOX}\n\n") == 2  # bad input outranks no grasp
     assert len(capsys.readouterr().out.splitlines()) == 2
+
+
+def test_a_stated_size_or_mass_the_recalled_object_contradicts_is_noted(planner):
+    from graspkit.features import ObjectFeatures
+    from graspkit.plan import stated_mismatch
+
+    slab = ObjectFeatures(a_cm=20.0, b_cm=18.0, c_cm=1.5, mass_g=1460.0)
+    assert stated_mismatch(ObjectFeatures(a_cm=19.0, mass_g=1000.0), slab) == ()
+    assert stated_mismatch(ObjectFeatures(b_cm=1.6), slab) == ()  # near its c: "wide" need not be b
+    notes = stated_mismatch(ObjectFeatures(a_cm=60.96, mass_g=400.0), slab)
+    assert len(notes) == 2 and "60.96 cm is 3 times" in notes[0] and "400 g is 0.27 times" in notes[1]
+    result = planner.plan("a 2 ft long steel bar weighing 3 lb", trajectory=False)
+    assert any("the recall may be another object" in n for n in result.notes)
