@@ -40,8 +40,18 @@ def test_deterministic_and_sized_by_the_object():
 
 
 def test_bad_requests():
-    with pytest.raises(ValueError, match="unknown grasp class"):
+    with pytest.raises(HandError, match="unknown grasp class"):
         plan_closure("xx.a", (1, 1, 1))
+    for steps in (float("nan"), float("inf"), "12", 1):
+        with pytest.raises(HandError, match="steps"):
+            plan_closure("rp.c", (5, 3, 1), steps=steps)
+    for squeeze in (float("nan"), -50.0):
+        with pytest.raises(HandError, match="squeeze_mm"):
+            plan_closure("rp.c", (5, 3, 1), squeeze_mm=squeeze)
+    with pytest.raises(HandError, match="closes past"):
+        plan_closure("rp.c", (5, 3, 1), squeeze_mm=500.0)
+    with pytest.raises(HandError, match="no precision-prismatic"):  # a head-on finish is a two-pad pinch's
+        plan_closure("wh.bc", (15, 4, 4), head_on=True)
     with pytest.raises(HandError, match="positive"):
         plan_closure("rp.c", (5, 3, -1))
     with pytest.raises(HandError, match="three"):

@@ -42,6 +42,12 @@ def test_fingertips_at_the_facts_heights():
     for c, f in enumerate(FINGERS[1:], start=1):
         x, z = FINGER_BASE_MM[f]
         assert tips[c] == pytest.approx([x, 20 * np.sin(0.16), z + 75.0 + 20 * np.cos(0.16)])
+    # and the numbers themselves, from the reference facts (ar10_facts.md), not our constants:
+    # finger centre-lines x and straight-finger tip heights z [mm]
+    facts = {"little": (17.0, 223.0), "ring": (-4.0, 233.0), "middle": (-25.5, 243.0), "index": (-46.5, 238.0)}
+    for c, f in enumerate(FINGERS[1:], start=1):
+        x, z = facts[f]
+        assert tips[c][0] == pytest.approx(x) and tips[c][2] == pytest.approx(z - 20 + 20 * np.cos(0.16), abs=0.5)
 
 
 def test_batched_and_jacobian():

@@ -45,5 +45,17 @@ def test_grasp_size_and_errors():
     assert class_preset("rp.c").grasp_size_mm((20, 6, 0.8)) == pytest.approx(8.0)
     with pytest.raises(HandError, match="need positive"):
         class_preset("wc.abc").grasp_size_mm((7, None, 7))
-    with pytest.raises(ValueError, match="unknown grasp class"):
+    with pytest.raises(HandError, match="unknown grasp class"):
         class_preset("wx.q")
+    for dims in ((7, 7), (7, -1, 7), (float("nan"),) * 3, ("seven", 7, 7)):
+        with pytest.raises(HandError, match="three"):
+            class_preset("wc.abc").place(dims)
+    with pytest.raises(HandError, match="three"):
+        class_preset("wc.abc").grasp_size_mm((7, 7))
+
+
+def test_a_topology_outside_the_joint_limits_is_refused():
+    from graspkit.hand.presets import Topology
+
+    with pytest.raises(HandError):
+        Topology("bad", (9.0,) * 10, (0.5,) * 10)

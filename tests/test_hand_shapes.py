@@ -28,3 +28,9 @@ def test_segments_and_capsules():
 def test_bad_primitives(args):
     with pytest.raises(HandError):
         Primitive(*args)
+
+
+def test_a_mirror_is_no_rotation():
+    mirror = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, -1.0))  # orthogonal, det -1
+    with pytest.raises(HandError, match="mirror"):
+        Primitive("box", (1, 2, 3), (0, 0, 0), mirror)

@@ -130,8 +130,11 @@ def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *
     """
     preset = class_preset(grasp_class)
     dims = _check_dims(object_dims_cm)
-    if int(steps) != steps or steps < 2:
+    if not isinstance(steps, (int, np.integer, float)) or isinstance(steps, bool) or not np.isfinite(steps) \
+            or int(steps) != steps or steps < 2:
         raise HandError(f"steps must be an integer >= 2, got {steps!r}")
+    if not isinstance(squeeze_mm, (int, float, np.number)) or not np.isfinite(squeeze_mm) or squeeze_mm < 0:
+        raise HandError(f"squeeze_mm must be a finite distance >= 0 [mm], got {squeeze_mm!r}")
     model = vf_model(grasp_class)
     d_o = preset.grasp_size_mm(dims)
     lo, hi = model.d_o_range_mm
@@ -150,6 +153,9 @@ def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *
     else:
         d_contact = float(model.d_vf_mm(d_o))  # extrapolated a little above the range
         d_target = d_contact - squeeze_mm
+        if d_target <= 0:
+            raise HandError(f"a {squeeze_mm:g} mm squeeze closes past the virtual fingers' contact distance "
+                            f"({d_contact:.1f} mm for this object)")
         # the squeeze continues the closure past contact by the same fraction in d_vf and in
         # the phalanges' shape, so that every finger (the thumb too) presses on the object
         shape_end = _past_contact(preset, start, model.contact_pose(min(d_o, hi)), d_target, squeeze_mm)

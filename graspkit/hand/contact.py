@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .kinematics import N_CHAINS, HandKinematics, Pose, hand_kinematics
-from .model import FINGERS, N_JOINTS, check_angles
+from .model import FINGERS, N_JOINTS, HandError, check_angles
 from .shapes import Primitive, sample_segments, segment_distance
 
 TOUCH_MM = 0.5  # a link this close to the object touches it
@@ -87,6 +87,8 @@ def _moved_links(hk: HandKinematics) -> list[tuple[int, int]]:
 def close_on(obj: Primitive, start_rad, close_rad, *, steps: int = 60, hand: HandKinematics | None = None,
              self_collision: bool = True) -> ContactClosure:
     """Close from ``start_rad`` toward ``close_rad`` (10 angles each) until contact with ``obj``."""
+    if not isinstance(steps, (int, np.integer)) or isinstance(steps, bool) or steps < 1:
+        raise HandError(f"steps must be a whole number >= 1, got {steps!r}")
     hk = hand or hand_kinematics()
     q0, q1 = check_angles(start_rad), check_angles(close_rad)
     moved = _moved_links(hk)

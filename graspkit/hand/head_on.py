@@ -67,6 +67,9 @@ def head_on_path(preset: ClassPreset, paper_path: np.ndarray, paper_d_mm: np.nda
     """
     if preset.vf2_point != "tip":
         raise ValueError(f"class {preset.grasp_class} measures d_vf on the middle phalanges: no head-on finish")
+    if not preset.grasp_class.startswith("rp."):
+        # the pads' face-on contact distance (contact_distance_mm) is a two-pad pinch's
+        raise ValueError(f"class {preset.grasp_class} is no precision-prismatic (rp) pinch: no head-on finish")
     start, close = np.asarray(preset.topology.start_rad), np.asarray(preset.topology.close_rad)
     active = [j for j in range(N_JOINTS) if start[j] != close[j]]
     opposing = [FINGERS.index(f) for f in preset.opposing]

@@ -53,7 +53,7 @@ def _joints() -> tuple[Joint, ...]:
     ]
     for k, finger in enumerate(("little", "ring", "middle", "index")):
         # MCP limits are the URDF's (0.17..1.57); its servo span 1.43 reaches 1.60, so the
-        # fully flexed MCP is at target 4577, not 4500.
+        # fully flexed MCP is at target 4573, not 4500.
         out.append(Joint(2 + 2 * k, f"{finger}_mcp", finger, 0.17, 1.57, 0.17, 1.43))
         out.append(Joint(3 + 2 * k, f"{finger}_pip", finger, 0.52, 1.74, 0.52, 1.22))
     return tuple(out)

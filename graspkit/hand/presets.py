@@ -110,7 +110,7 @@ class ClassPreset:
     def grasp_size_mm(self, dims_cm) -> float:
         """d_o [mm]: the mean of the object dimensions the class closes across (equal for the
         canonical objects: a cylinder's b = c, a sphere's a = b = c)."""
-        a = dict(zip("abc", dims_cm))
+        a = dict(zip("abc", object_dims_cm(dims_cm, allow_missing=True)))
         vals = [a[d] for d in self.dimension]
         if any(v is None or not np.isfinite(v) or v <= 0 for v in vals):
             raise HandError(f"class {self.grasp_class} closes across {self.dimension}: need positive "
@@ -176,8 +176,22 @@ def closing_axis(preset: ClassPreset) -> tuple[np.ndarray, np.ndarray]:
     return 0.5 * (t + f), u
 
 
+def object_dims_cm(dims_cm, *, allow_missing: bool = False) -> tuple:
+    """(a, b, c) [cm] as three floats; HandError naming the input unless they are three finite
+    positive numbers (``allow_missing``: None or NaN may stand for a dimension not known)."""
+    try:
+        dims = tuple(None if v is None else float(v) for v in dims_cm)
+    except (TypeError, ValueError):
+        raise HandError(f"object dimensions must be three numbers (a, b, c) in cm, got {dims_cm!r}") from None
+    known = [v for v in dims if v is not None and not (allow_missing and np.isnan(v))]
+    if len(dims) != 3 or (not allow_missing and len(known) != 3) or not all(np.isfinite(known)) \
+            or any(v <= 0 for v in known):
+        raise HandError(f"object dimensions must be three positive numbers (a, b, c) in cm, got {dims_cm!r}")
+    return dims
+
+
 def place_object(preset: ClassPreset, dims_cm) -> Primitive:
-    dims = dict(zip("abc", (10.0 * float(v) for v in dims_cm)))
+    dims = dict(zip("abc", (10.0 * v for v in object_dims_cm(dims_cm))))
     local = np.array([dims[d] for d in preset.local_dims])  # extents along local x, y, z [mm]
     extent = local.copy()
     if preset.shape == "cylinder":
@@ -246,7 +260,10 @@ CLASS_PRESETS: dict[str, ClassPreset] = {
 def class_preset(grasp_class: str) -> ClassPreset:
     """The AR10 preset of an extended class (``rc.ab`` ... ``wt.c``)."""
     if grasp_class not in CLASS_PRESETS:
-        split(grasp_class)  # raises with the list of classes
+        try:
+            split(grasp_class)
+        except ValueError as exc:  # the taxonomy's message lists the classes; callers catch HandError
+            raise HandError(str(exc)) from None
         raise HandError(f"no hand preset for {grasp_class!r}")
     return CLASS_PRESETS[grasp_class]
 

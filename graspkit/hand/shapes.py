@@ -37,8 +37,8 @@ class Primitive:
         if self.shape == "sphere" and not np.allclose(ext, ext[0]):
             raise HandError(f"a sphere's extents must all equal its diameter, got {self.extent_mm}")
         rot = np.asarray(self.rotation, dtype=float)
-        if rot.shape != (3, 3) or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-6):
-            raise HandError("primitive rotation must be a 3x3 rotation matrix")
+        if rot.shape != (3, 3) or not np.allclose(rot @ rot.T, np.eye(3), atol=1e-6) or np.linalg.det(rot) < 0:
+            raise HandError("primitive rotation must be a 3x3 rotation matrix (orthogonal, not a mirror)")
         object.__setattr__(self, "_r", rot)
 
     @property

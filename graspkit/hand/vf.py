@@ -133,8 +133,14 @@ def finger_alpha(preset: ClassPreset, q) -> np.ndarray:
 
 def alpha_for_object(grasp_class: str, dims_cm) -> tuple[np.ndarray, float]:
     """The inverse from an object to the grasp: per-finger alpha (5,) of the pose the class's
-    closure stops at on an object of (a, b, c) [cm], and the model's target d_vf [mm]."""
+    closure stops at on an object of (a, b, c) [cm], and the model's target d_vf [mm]. Only
+    inside the class's usable size range, where the pose and the target agree (outside it the
+    pose is the range end's and the target extrapolated): HandError otherwise, naming it."""
     preset = class_preset(grasp_class)
     model = vf_model(grasp_class)
     d_o = preset.grasp_size_mm(dims_cm)
+    lo, hi = model.d_o_range_mm
+    if not lo <= d_o <= hi:
+        raise HandError(f"class {grasp_class} closes on {preset.dimension} sizes {lo:.0f}-{hi:.0f} mm; "
+                        f"this object's is {d_o:.0f} mm (a, b, c = {tuple(dims_cm)} cm)")
     return finger_alpha(preset, model.contact_pose(d_o)), float(model.d_vf_mm(d_o))
