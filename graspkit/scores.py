@@ -2,7 +2,7 @@
 
 For each object the human truth is a row of counts (or a frequency distribution) over the nine
 classes `graspkit.taxonomy.CLASSES`, and the prediction a row of probabilities P^(H|f). With
-H^_max = argmax_j P^(H_j|f) (first index on a tie, so the choice is deterministic):
+H^_max = argmax_j P^(H_j|f):
 
 - F_l, feasibility (paper eq. Fl): 1 if humans used H^_max at least once, P(H^_max) > 0.
 - F_m, match (paper eq. Fm): 1 if P(H^_max) = P(H_max), i.e. H^_max is *a* most frequent
@@ -11,7 +11,13 @@ H^_max = argmax_j P^(H_j|f) (first index on a tie, so the choice is deterministi
 - cross-entropy: -sum_j P(H_j) ln P^(H_j) in nats, the paper's loss (predictions are clipped
   at 1e-12 so that a zero on a used class costs a finite 27.6 nats instead of infinity).
 
-Scores are means of per-object 0/1 values; `bootstrap` resamples objects to give percentile
+A prediction that ties several classes for the maximum (a nearest-neighbour baseline's count
+ratios do) gets the credit a uniformly random pick among them would get on average: the share
+of tied classes that score for F_l and F_m, and for top-2 the chance that a random completion
+of the two slots holds a human mode (only classes with a positive probability are candidates).
+A fixed pick (the first class) would score a tying predictor by the classes' order.
+
+Scores are means of per-object values (0/1 without ties); `bootstrap` resamples objects to give percentile
 95 % intervals, and `paired_bootstrap` the interval of a difference between two predictors
 scored on the same objects.
 """
@@ -53,8 +59,42 @@ def _pred(pred: np.ndarray, n: int) -> np.ndarray:
 
 
 def chosen(pred: np.ndarray) -> np.ndarray:
-    """Index of H^_max for each row of probabilities (first index on a tie)."""
+    """Index of H^_max for each row of probabilities (first index on a tie: one class to
+    execute; the scores give a tie its expected credit instead, `per_object`)."""
     return np.asarray(pred).argmax(axis=1)
+
+
+def _tied_top(q: np.ndarray) -> np.ndarray:
+    """Boolean (n, 9): the classes tied for each row's largest probability."""
+    return np.isclose(q, q.max(axis=1, keepdims=True), rtol=1e-9, atol=0.0)
+
+
+def _top2_credit(q: np.ndarray, modes: np.ndarray) -> np.ndarray:
+    """Per row, the chance that the two most probable classes, ties broken uniformly at
+    random, include a human mode."""
+    out = np.empty(len(q))
+    for i, (row, mode) in enumerate(zip(q, modes)):
+        values = np.unique(row[row > 0])[::-1]  # distinct probabilities, largest first; a class
+        # predicted with probability 0 is no candidate (a one-hot prediction names one class)
+        slots, credit = 2, 0.0
+        for v in values:
+            group = np.isclose(row, v, rtol=1e-9, atol=0.0)
+            g, m = int(group.sum()), int((group & mode).sum())
+            if g <= slots:  # the whole group is in the top two
+                if m:
+                    credit = 1.0
+                    break
+                slots -= g
+            else:  # `slots` of its g classes are drawn: P(some mode drawn) = 1 - C(g-m, s) / C(g, s)
+                miss = 1.0
+                for k in range(slots):
+                    miss *= (g - m - k) / (g - k)
+                credit = 1.0 - max(miss, 0.0)
+                break
+            if slots == 0:
+                break
+        out[i] = credit
+    return out
 
 
 def human_modes(truth: np.ndarray) -> np.ndarray:
@@ -69,16 +109,15 @@ def per_object(truth: np.ndarray, pred: np.ndarray) -> dict[str, np.ndarray]:
     """Per-object values of every metric: 0/1 arrays for f_l, f_m, top2; nats for cross_entropy."""
     t = _truth(truth)
     p = _pred(pred, len(t))
-    rows = np.arange(len(t))
-    k = chosen(p)
     modes = human_modes(t)
-    top2 = np.argsort(-p, axis=1, kind="stable")[:, :2]
     dist = t / t.sum(axis=1, keepdims=True)
     q = p / p.sum(axis=1, keepdims=True)
+    tied = _tied_top(q)  # one True per row unless the prediction ties
+    n_tied = tied.sum(axis=1)
     return {
-        "f_l": (t[rows, k] > 0).astype(float),
-        "f_m": modes[rows, k].astype(float),
-        "top2": modes[rows[:, None], top2].any(axis=1).astype(float),
+        "f_l": (tied & (t > 0)).sum(axis=1) / n_tied,
+        "f_m": (tied & modes).sum(axis=1) / n_tied,
+        "top2": _top2_credit(q, modes),
         "cross_entropy": -(dist * np.log(np.clip(q, _EPS, None))).sum(axis=1),
     }
 

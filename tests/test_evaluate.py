@@ -138,6 +138,18 @@ def test_external_test_trains_without_the_targets(data):
     assert set(ext.summary()) == {"f_l", "f_m", "top2", "cross_entropy"}
 
 
+def test_an_object_with_a_targets_very_features_is_left_out_of_training(data):
+    """A twin of a Table III object (identical encoded features, as the CV's groups keep
+    together) would be the target itself to the model."""
+    d = with_table3(data, {})
+    encoded = d.encoded.copy()
+    encoded[20] = encoded[0]  # object 20 becomes target 0's twin
+    d = TrainingSet(d.ids, d.names, d.sources, encoded, d.counts, d.features)
+    Spy.seen = []
+    ext = external_table3(Spy, d)
+    assert ext.excluded == (d.ids[20],) and encoded[0].tobytes() not in Spy.seen[0]
+
+
 def test_head_nouns():
     assert head_nouns("small plastic squeeze bottle") == {"bottle"}
     assert head_nouns("block of wood") == {"block"}

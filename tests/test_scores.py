@@ -35,7 +35,10 @@ def test_feasible_and_match():
 
 
 def test_scores_can_fail_completely():
-    s = score(np.array([CALCULATOR, TENNIS]), np.stack([one_hot("wh.c"), one_hot("wp.bc")]))
+    # a clear first and second choice, neither used by the humans (the other seven tie below:
+    # with them tied for second, a random pick would find a mode 1 time in 8)
+    first, second = np.stack([one_hot("wh.c"), one_hot("wp.bc")]), np.stack([one_hot("wp.bc"), one_hot("wh.c")])
+    s = score(np.array([CALCULATOR, TENNIS]), 0.8 * first + 0.2 * second)
     assert (s.f_l, s.f_m, s.top2) == (0.0, 0.0, 0.0)
     assert s.cross_entropy > 2.0
 
@@ -75,8 +78,29 @@ def test_cross_entropy_is_the_papers_loss():
     assert per_object(truth, dist)["cross_entropy"][0] == pytest.approx(entropy)
 
 
-def test_argmax_ties_pick_the_first_class():
+def test_argmax_ties_pick_the_first_class_to_execute():
     assert chosen(np.full((1, 9), 1 / 9)).tolist() == [0]
+
+
+def test_a_tied_prediction_gets_the_expected_credit_of_a_random_pick():
+    """Two classes tied for the top, one of them the humans' mode: half a match, whichever
+    comes first in the class order; top-2 holds both, so a full top-2."""
+    truth = np.zeros((2, 9))
+    truth[:, 4] = 5.0  # mode: class 4
+    truth[:, 0] = 1.0  # class 0 used once
+    pred = np.zeros((2, 9))
+    pred[0, [0, 4]] = 0.5  # the mode's tie partner comes first
+    pred[1, [4, 8]] = 0.5  # ... or last
+    out = per_object(truth, pred)
+    assert out["f_m"].tolist() == [0.5, 0.5] and out["f_l"].tolist() == [1.0, 0.5] and out["top2"].tolist() == [1.0, 1.0]
+    # a single top class and three tied for second, one of them a mode: top-2 holds it with 1/3
+    flat = np.full((1, 9), 0.05)
+    flat[0, 1], flat[0, [3, 4, 6]] = 0.4, 0.15
+    assert per_object(truth[:1], flat)["top2"][0] == pytest.approx(1 / 3)
+    assert per_object(truth[:1], np.full((1, 9), 1 / 9))["top2"][0] == pytest.approx(2 / 9)  # 1 - 8/9 * 7/8
+    # no tie: the plain argmax rule
+    pred[0, 4] = 0.6
+    assert per_object(truth[:1], pred[:1])["f_m"][0] == 1.0
 
 
 @pytest.mark.parametrize("truth,pred,message", [

@@ -145,6 +145,8 @@ def test_save_load_and_hash_check(tmp_path, fitted, data):
     meta = json.loads(path.with_suffix(".json").read_text())
     assert meta["data_hash"] == data.hash == data_hash(data.encoded, data.counts)
     assert meta["note"] == "test"
+    with pytest.raises(ValueError, match="data_hash"):  # the readable file may not contradict the model
+        fitted.save(tmp_path / "other.pt", {"data_hash": "made up"})
     loaded = GraspStrategyNet.load(path, expected_hash=data.hash)
     np.testing.assert_array_equal(loaded.predict_proba(data.encoded), fitted.predict_proba(data.encoded))
     assert loaded.config == fitted.config
@@ -169,7 +171,9 @@ def test_config_validation():
 def test_train_default_quick(tmp_path, data):
     model = train_default(tmp_path / "q.pt", data, quick=True, log=lambda *_: None)
     meta = json.loads((tmp_path / "q.json").read_text())
-    assert meta["selected"] in {row["candidate"] for row in meta["selection_table"]}
+    # the selected configuration is the best by the criterion, cross-entropy breaking ties
+    best = max(meta["selection_table"], key=lambda row: (row["criterion"], -row["cross_entropy"]))
+    assert meta["selected"] == best["candidate"] and len(meta["selection_table"]) >= 2
     assert GraspStrategyNet.load(tmp_path / "q.pt", expected_hash=data.hash).data_hash_ == model.data_hash_
 
 

@@ -76,6 +76,10 @@ def external_table3(model: Factory | Grid, data: TrainingSet, *, exclude_similar
     if not targets.any():
         raise ValueError("the training set has no paper Table III objects")
     drop = similar_to(data, targets) if exclude_similar else np.zeros(len(data), dtype=bool)
+    # an object with a target's very features (its twin group, as the CV keeps together) is
+    # the target again to the model: it leaves the training set too
+    groups = data.groups
+    drop |= np.isin(groups, groups[targets]) & ~targets
     train, test = data.subset(~targets & ~drop), data.subset(targets)
     grid = as_grid(model, "model")
     best = next(iter(grid)) if len(grid) == 1 else select(grid, train, k=k_inner, seed=seed, criterion=criterion).best

@@ -5,7 +5,9 @@
 Training picks one configuration of `CANDIDATES` by grouped 4-fold cross-validation on all
 labelled objects (F_l + F_m on objects with >= 9 records, cross-entropy breaking ties) and fits
 it on all of them. The evaluation notebook runs the same selection inside every outer fold
-(nested CV), so the reported numbers estimate exactly this procedure.
+(nested CV), so the reported numbers estimate this procedure given `CANDIDATES`; the grid
+itself came from exploratory CV on the same labels, which the nested CV cannot undo (notebook
+05 says so).
 
 `default_model()` loads the file once and checks that it was trained on the data now in
 ``data/`` (the hash of the encoded features and counts); a stale file raises ModelError.

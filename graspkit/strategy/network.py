@@ -246,7 +246,11 @@ class GraspStrategyNet:
         torch.save(self.state(), path)
         meta = {"model": path.name, "format": FORMAT_VERSION, "config": asdict(self.config),
                 "data_hash": self.data_hash_, "n_train": self.n_train_, "classes": list(CLASSES),
-                "torch": torch.__version__, **(metadata or {})}
+                "torch": torch.__version__}
+        clash = sorted(set(metadata or {}) & set(meta))
+        if clash:  # the readable file must not contradict the model it describes
+            raise ValueError(f"metadata may not set {', '.join(clash)}: the model's own fields")
+        meta.update(metadata or {})
         path.with_suffix(".json").write_text(json.dumps(meta, indent=2, default=str) + "\n")
         return path
 
