@@ -76,3 +76,28 @@ def test_no_object_in_reach_closes_fully_and_overlap_is_flagged():
     assert {"thumb", "index"} <= set(res.self_blocked) and not np.allclose(res.angles_rad, PINCH)
     inside = Primitive("sphere", (300, 300, 300), (0, 0, 150))
     assert close_on(inside, OPEN, PINCH).start_blocked
+
+
+def test_no_link_ends_deeper_than_the_tolerance_on_random_objects():
+    """Joints of one chain that stop in the same step (each bisected with the others at their
+    old angles) must not end together inside the object: random objects in the way of every
+    type's closure."""
+    from graspkit.hand.contact import PENETRATION_MM
+    from graspkit.hand.presets import TYPE_TOPOLOGIES
+
+    rng = np.random.default_rng(0)
+    worst, n = 0.0, 0
+    for i in range(60):
+        top = list(TYPE_TOPOLOGIES.values())[i % 6]
+        s, c = np.array(top.start_rad), np.array(top.close_rad)
+        centre = fk(0.5 * (s + c)).tips_mm[rng.integers(5)] + rng.normal(0, 15, 3)
+        d = rng.uniform(10, 60)
+        shape = ("sphere", "box", "cylinder")[i % 3]
+        ext = {"sphere": (d, d, d), "box": tuple(rng.uniform(10, 60, 3)), "cylinder": (d, d, rng.uniform(20, 120))}[shape]
+        obj = Primitive(shape, ext, tuple(centre))
+        if np.any(object_clearance(fk(s), obj) < 0):
+            continue  # overlapping at the start: a tolerated overlap, not this test's case
+        res = close_on(obj, s, c, steps=30)
+        worst = min(worst, float(object_clearance(fk(res.angles_rad), obj).min()))
+        n += 1
+    assert n >= 20 and worst >= -PENETRATION_MM - 1e-9, worst

@@ -149,6 +149,13 @@ def close_on(obj: Primitive, start_rad, close_rad, *, steps: int = 60, hand: Han
                 blocked[joints[-1]] = True
                 if np.any(sd[c] < floor_self[c]):
                     self_blocked.add(FINGERS[c])
+        # ... and so may joints of one chain stopped in the same step, each bisected with the
+        # others at their old angles: a chain still too deep goes back to where it was
+        od, sd = clearance(q)
+        for c in np.flatnonzero(np.any((od < floor_obj) | (sd < floor_self), axis=-1)):
+            joints = [j for j in free if moved[j][0] == c]
+            q[joints] = q_prev[joints]
+            blocked[joints] = True
     od, _ = clearance(q)
     per_finger = od.min(axis=-1)
     return ContactClosure(q, tuple(bool(v <= TOUCH_MM) for v in per_finger),
