@@ -32,6 +32,14 @@ def test_add_creates_then_appends_and_the_file_stays_valid(tmp_path, capsys):
     assert not set(bowl.annotated.split(";")) & {"a_cm", "b_cm", "c_cm", "material"}
 
 
+def test_a_skipped_page_names_why_not_how_it_was_decoded(tmp_path, capsys):
+    kb, blog = tmp_path / "objects.csv", tmp_path / "blog.html"
+    blog.write_bytes("<html><body><h1>Caf\u00e9 notes</h1><p>No product here.</p></body></html>".encode("cp1252"))
+    assert main(["kb", "add", str(blog), "--kb", str(kb)]) == 1
+    err = capsys.readouterr().err
+    assert f"{blog}: skipped: not a product page" in err, err
+
+
 def test_the_same_page_is_not_added_twice(tmp_path, capsys):
     kb = tmp_path / "objects.csv"
     page = str(PAGES / "amazon_mouse.html")

@@ -25,7 +25,10 @@ FINGERS: tuple[str, ...] = ("thumb", "index", "middle", "ring", "little")
 
 SERVO_OPEN = 8000.0  # target at theta_min [0.25 us]
 SERVO_STROKE = 3500.0  # target change over the span [0.25 us]
-#: Targets the Maestro accepts for this hand [0.25 us] (the ROS presets use 8200 for "open").
+#: Targets accepted for this hand [0.25 us]. The reference facts give the Maestro's usable range
+#: as 4200-7950, but the lab's ROS presets send 8200 ("open", "home") on most channels, so we
+#: accept up to 8200 to read those presets; anything above SERVO_OPEN lies beyond theta_min and
+#: `servo_to_angles` clamps it to the limit. `angles_to_servo` never emits more than 8000.
 SERVO_USABLE = (4200.0, 8200.0)
 
 DIP_GAIN = 0.49

@@ -77,7 +77,8 @@ class RowBuilder:
             ) -> tuple[dict[str, Any] | None, str | None]:
         """(row, None) or (None, the reason the page gives no row)."""
         if not result.is_product:
-            return None, next(iter(result.notes), "not a product page")
+            # extract appends the reason last; earlier notes are about decoding the bytes
+            return None, result.notes[-1] if result.notes else "not a product page"
         source = result.url or result.page
         if source in self.sources:
             return None, f"already in the knowledge base as {self.sources[source]!r}"
