@@ -63,6 +63,8 @@ def test_heavy_object_is_not_held():
     (block(hand="no-such-hand"), "ik_failed"),
     (block(dims_cm=(20.0, 15.0, 3.0)), "ik_failed"),  # wider than the jaws open
     (block(dims_cm=(12.0, 8.0, 0.5), plan_dims_cm=(12.0, 8.0, 8.0)), "no_contact"),  # believed 8 cm tall
+    (block(plan_dims_cm=(None, 4.0, 3.0)), "ik_failed"),  # the planner's belief is no object: not a bug
+    (block(plan_dims_cm=(6.0, 4.0)), "ik_failed"),
     (block(params=TrialParams(max_speed_m_s=1e-4)), "physics_instability"),
     (block(params=TrialParams(wrist_tolerance_m=0.0)), "timeout"),
 ])
@@ -135,6 +137,11 @@ def test_the_determinism_check_takes_nan_and_arrays_in_the_spec():
     as_array = block(dims_cm=np.array([6.0, 4.0, 3.0]), keep_trace=False)
     assert as_array.dims_cm == (6.0, 4.0, 3.0) and hash(as_array) == hash(block(keep_trace=False))
     assert run_trial(as_array).same_as(run_trial(block(keep_trace=False)))
+
+
+def test_believed_dimensions_that_are_no_three_numbers_are_named():
+    out = run_trial(block(plan_dims_cm=(None, 4.0, 3.0)))
+    assert "plan_dims_cm must be 3 numbers" in out.detail and "None" in out.detail
 
 
 def test_a_failed_trial_reports_its_sim_time_from_the_step_count():

@@ -12,7 +12,7 @@ from . import approach as ap
 from .approach import AXES
 from .contacts import ClosureSamples
 from .follow import plan_following
-from .hands import Closure, LoadedHand, SimHand
+from .hands import Closure, LoadedHand, PlanningError, SimHand
 from .objects import InvalidObjectError, SimObject, make_object
 from .placement import GraspPlan, HandGeometry, plan_grasp
 from .records import TrialSpec
@@ -139,8 +139,17 @@ def believed_object(spec: TrialSpec) -> SimObject:
 
 
 def plan_dims(spec: TrialSpec) -> tuple[float, float, float]:
+    """The dimensions the planner believes [cm], sorted a >= b >= c. Believed dimensions that
+    are no three numbers are a planning error naming them (the true ones are checked where the
+    object is made)."""
     dims = spec.plan_dims_cm if spec.plan_dims_cm is not None else spec.dims_cm
-    a, b, c = sorted((float(d) for d in dims), reverse=True)
+    try:
+        values = [float(d) for d in dims]
+    except (TypeError, ValueError):
+        values = []
+    if len(values) != 3:
+        raise PlanningError(f"plan_dims_cm must be 3 numbers (a, b, c) in cm, got {dims!r}")
+    a, b, c = sorted(values, reverse=True)
     return a, b, c
 
 
