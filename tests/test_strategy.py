@@ -88,6 +88,15 @@ def test_bad_inputs(fitted, data):
         fitted.predict_proba(frame)
     with pytest.raises(FeatureError, match="lacks column"):
         fitted.predict_proba(frame.drop(columns=["mass_g"]))
+    good = encode(CALCULATOR)
+    for col, value, rule in ((3, -5.0, "positive"), (0, np.inf, "positive"), (N_ENCODED - 1, 2.0, "one-hot")):
+        bad = np.vstack([good, good])
+        bad[1, col] = value  # without the check a negative mass became NaN and was imputed as missing
+        with pytest.raises(FeatureError, match=rf"row 1, column .*{rule}"):
+            fitted.predict_proba(bad)
+    missing = good.copy()
+    missing[3] = np.nan  # NaN is a missing feature, still accepted
+    assert np.isfinite(fitted.predict_proba(missing)).all()
     with pytest.raises(ValueError, match="shape"):
         GraspStrategyNet(**FAST).fit(data.encoded, data.counts[:-1])
     with pytest.raises(ValueError, match="all zero"):

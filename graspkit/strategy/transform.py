@@ -58,6 +58,7 @@ def as_encoded(X: Any) -> np.ndarray:
             arr = arr[None, :]
         if arr.ndim != 2 or arr.shape[1] != N_ENCODED:
             raise FeatureError(f"an encoded feature array must have {N_ENCODED} columns, got shape {X.shape}")
+        _check_encoded_values(arr)
         return arr
     if isinstance(X, pd.DataFrame):
         return _encode_checked_frame(X)
@@ -66,6 +67,21 @@ def as_encoded(X: Any) -> np.ndarray:
     if isinstance(X, Iterable) and not isinstance(X, str | bytes):
         return encode_many(list(X))
     raise FeatureError(f"cannot read object features from {type(X).__name__}")
+
+
+def _check_encoded_values(arr: np.ndarray) -> None:
+    """An encoded array goes straight to logs and one-hot means: a size or mass <= 0 or
+    infinite would become NaN there and be imputed as if missing, a one-hot entry outside
+    0..1 would pass as a category. NaN is allowed (a missing feature)."""
+    num, cat = arr[:, :_N_NUM], arr[:, _N_NUM:]
+    bad_num = ~np.isnan(num) & ~(np.isfinite(num) & (num > 0))
+    bad_cat = ~np.isnan(cat) & ~((cat >= 0) & (cat <= 1))
+    for bad, offset, rule in ((bad_num, 0, "a positive finite number or NaN (missing)"),
+                              (bad_cat, _N_NUM, "a one-hot value in 0..1 or NaN (missing)")):
+        if bad.any():
+            row, col = (int(i) for i in np.argwhere(bad)[0])
+            raise FeatureError(f"encoded feature array row {row}, column {ENCODED_COLUMNS[offset + col]!r}: "
+                               f"{arr[row, offset + col]!r} is not {rule}")
 
 
 def _encode_checked_frame(frame: pd.DataFrame) -> np.ndarray:
