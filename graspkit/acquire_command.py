@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .acquire import METRICS, HybridMatcher, Matcher
+from .cli import whole_number
 from .exceptions import GraspkitError, NoUsableFeatureError
 from .features import ObjectFeatures
 from .textio import stdin_lines
@@ -120,19 +121,9 @@ def readable(obj: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _positive_int(text: str) -> int:
-    try:
-        k = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"-k must be a positive integer, got {text!r}") from None
-    if k < 1:
-        raise argparse.ArgumentTypeError(f"-k must be a positive integer, got {text!r}")
-    return k
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("text", nargs="?", help="the object description (omit with --jsonl)")
-    parser.add_argument("-k", type=_positive_int, default=DEFAULT_K, help=f"matches to show (default {DEFAULT_K})")
+    parser.add_argument("-k", type=whole_number(1, "-k values"), default=DEFAULT_K, help=f"matches to show (default {DEFAULT_K})")
     out = parser.add_mutually_exclusive_group()
     out.add_argument("--json", action="store_true", help="print one JSON object")
     out.add_argument("--jsonl", action="store_true",

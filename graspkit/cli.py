@@ -22,6 +22,22 @@ COMMANDS: dict[str, tuple[str, str]] = {
 }
 
 
+def whole_number(minimum: int, what: str):
+    """An argparse ``type`` for a whole number >= ``minimum``; ``what`` names the value in the
+    error ("seeds", "-k")."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{value} is too small: {what} must be whole numbers >= {minimum}")
+        return value
+
+    return parse
+
+
 def build_parser(only: str | None = None, *, lazy: bool = False) -> argparse.ArgumentParser:
     """The whole command line. ``lazy``: import only the module of the command ``only`` (None:
     none), so that ``graspkit --help`` or ``graspkit kb ...`` does not pay for the parser's

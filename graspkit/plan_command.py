@@ -16,6 +16,7 @@ import json
 import sys
 
 from . import plan as core  # looked up at run time, so that tests can swap the Planner
+from .cli import whole_number
 from .exceptions import GraspkitError
 
 #: the exit status of a plan with no executable grasp (no class can close on the object); 2 is
@@ -46,23 +47,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--preview", metavar="FILE.html",
                         help="write a meshcat preview of the final grasp (missing parent directories are created; "
                              "the file is checked to be writable before any planning)")
-    parser.add_argument("--seed", type=_seed, default=None, help="with --simulate, the trial's seed (default 0)")
+    parser.add_argument("--seed", type=whole_number(0, "seeds"), default=None, help="with --simulate, the trial's seed (default 0)")
     parser.add_argument("--kb", metavar="FILE.csv", help="recall objects from this knowledge base (e.g. one grown with "
                                                           "`graspkit kb add`) instead of data/objects.csv")
     parser.add_argument("--census", metavar="FILE.csv",
                         help="with --simulate, execute the class a success model fitted on this class census predicts "
                              "most likely to hold (notebook 07 writes figures/07_robot_trials_census.csv) instead of "
                              "the most probable class the planner's check passes")
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"{value} is negative: seeds are whole numbers >= 0")
-    return value
 
 
 def _writable_file(path: str, what: str) -> None:

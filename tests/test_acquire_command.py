@@ -121,6 +121,8 @@ def test_bad_arguments(stub_parser, capsys, monkeypatch):
         with pytest.raises(SystemExit) as exc:
             main(["match", *argv])
         assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert "-k: 0 is too small: -k values must be whole numbers >= 1" in err and "'two' is not a whole number" in err
     code, _, err = run_cli(capsys)
     assert code == 2 and "give a description" in err
     code, _, err = run_cli(capsys, "--jsonl", "a tennis ball", stdin="", monkeypatch=monkeypatch)

@@ -203,7 +203,7 @@ def test_jsonl_goes_on_after_an_internal_error(monkeypatch, capsys):
 
 @pytest.mark.parametrize("argv, words", [
     (["--seed", "3", "a stapler"], "--seed is the trial's seed: it needs --simulate"),
-    (["--simulate", "--seed", "-1", "a stapler"], "-1 is negative"),
+    (["--simulate", "--seed", "-1", "a stapler"], "-1 is too small: seeds must be whole numbers >= 0"),
     (["--jsonl", "--preview", "x.html"], "--preview writes one file"),
     (["--preview", "{tmp}", "a stapler"], "is a directory, not a file"),
     (["--preview", "{tmp}/file.txt/x.html", "a stapler"], "is not a directory"),
