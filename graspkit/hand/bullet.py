@@ -49,7 +49,9 @@ class BulletHand:
         return idx, val
 
     def set_joints(self, angles_rad) -> None:
-        """Teleport the 10 actuated joints (servo order) and their coupled DIPs (no dynamics)."""
+        """Teleport the 10 actuated joints (servo order) and their coupled DIPs (no dynamics).
+        Angles beyond a joint's limits are clamped to them, as the servo saturates (non-finite
+        angles or a wrong shape are a HandError)."""
         q = check_angles(angles_rad, clip=True)
         for j, v in zip(*self._coupled(q)):
             p.resetJointState(self.body_id, j, v, 0.0, physicsClientId=self.client_id)
@@ -58,7 +60,8 @@ class BulletHand:
         """Position-control targets for the 10 actuated joints; each DIP is targeted at the
         coupling of its PIP's *current* angle, like the real linkage. Call once per control
         step (the coupling follows the PIP as it moves or stalls on contact). ``force_scale``
-        scales the force limits: one number, or one per actuated channel (a DIP takes its PIP's)."""
+        scales the force limits: one number, or one per actuated channel (a DIP takes its PIP's).
+        Targets beyond a joint's limits are clamped to them, as a servo saturates."""
         q = check_angles(angles_rad, clip=True)
         idx, val = list(self.actuated), [float(v) for v in q]
         current = self.joints()

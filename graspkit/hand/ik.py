@@ -157,7 +157,8 @@ def solve(q0, high: Sequence[Task], low: Sequence[Task] = (), *, active: Sequenc
           max_iter: int = 60, tol_mm: float = 0.05, hand: HandKinematics | None = None) -> IKResult:
     """Solve the two-level problem from ``q0`` (10 angles). ``active`` = the joints allowed to
     move (default all). Stops when the high-priority error is below ``tol_mm`` and the step is
-    small, or after ``max_iter`` iterations."""
+    small, or after ``max_iter`` iterations. A ``q0`` beyond the joint limits is clamped to
+    them first, and every iterate stays within them."""
     hk = hand or hand_kinematics()
     q = check_angles(q0, clip=True).copy()
     free = np.zeros(N_JOINTS, dtype=bool)
