@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from . import plan as core  # looked up at run time, so that tests can swap the Planner
 from .cli import whole_number
@@ -62,7 +63,6 @@ def _writable_file(path: str, what: str) -> None:
     existing file), then whatever the probe created is removed again, so that a run that
     fails later leaves nothing behind (the export creates them again)."""
     import os
-    from pathlib import Path
 
     target = Path(path)
     if target.is_dir():
@@ -139,12 +139,23 @@ def run(args: argparse.Namespace) -> int:
         if args.preview:
             from . import viz
 
-            # the executed grasp when simulated, else the planned closure's final pose
+            # the executed grasp when simulated, else the planned closure's final pose; with no
+            # closure (status 4), the class's open pre-shape beside the object
             angles = (result.simulation or {}).get("grasp_angles_rad") or None
+            if angles is None and result.trajectory is None:
+                from .hand.presets import class_preset
+
+                angles = class_preset(result.grasp_class).pose(0.0)
+                print(f"graspkit plan: --preview {args.preview}: no closure to show; the hand is drawn open "
+                      f"in {result.grasp_class}'s pre-shape", file=sys.stderr)
+            parent = Path(args.preview).parent
+            created = [d for d in (parent, *parent.parents) if not d.exists()]  # deepest first
             try:
                 viz.export_html(args.preview, angles, grasp_class=result.grasp_class, dims_cm=result.hand_dims_cm)
-            except OSError as exc:
-                raise GraspkitError(f"--preview {args.preview}: {exc.strerror or exc}") from None
+            except (OSError, GraspkitError) as exc:
+                _remove_dirs(created)  # a failed preview leaves nothing behind
+                detail = exc.strerror or exc if isinstance(exc, OSError) else exc
+                raise GraspkitError(f"--preview {args.preview}: {detail}") from None
             finally:
                 viz.shutdown()
         return status

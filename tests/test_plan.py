@@ -319,6 +319,27 @@ def test_no_class_can_close_is_a_short_line_and_exit_status_4(planner, monkeypat
     assert _run_plan(monkeypatch, planner, ["a tennis ball"]) == 0
 
 
+def test_a_preview_without_a_grasp_draws_the_open_hand_and_keeps_status_4(planner, monkeypatch, capsys, tmp_path):
+    from graspkit import viz
+    from graspkit.exceptions import GraspkitError
+
+    out = tmp_path / "sub" / "box.html"
+    try:
+        assert _run_plan(monkeypatch, planner, ["--preview", str(out), BIG_BOX]) == 4  # was 2: plan_closure raised
+    finally:
+        viz.shutdown()
+    assert out.stat().st_size > 10_000 and "no closure to show" in capsys.readouterr().err
+
+    def broken(*args, **kwargs):
+        raise viz.HandError("cannot draw")
+
+    monkeypatch.setattr(viz, "static_html", broken)
+    failed = tmp_path / "new" / "deeper" / "box.html"
+    with pytest.raises(GraspkitError, match="--preview .*cannot draw"):
+        _run_plan(monkeypatch, planner, ["--preview", str(failed), "a tennis ball"])
+    assert not (tmp_path / "new").exists()  # a failed export leaves no directories behind
+
+
 def test_jsonl_no_grasp_lines_stream_on_and_the_worst_status_wins(planner, monkeypatch, capsys):
     assert _run_plan(monkeypatch, planner, ["--jsonl"], f"{BIG_BOX}\na tennis ball\n") == 4
     out, err = capsys.readouterr()
