@@ -106,7 +106,8 @@ def human_modes(truth: np.ndarray) -> np.ndarray:
 
 
 def per_object(truth: np.ndarray, pred: np.ndarray) -> dict[str, np.ndarray]:
-    """Per-object values of every metric: 0/1 arrays for f_l, f_m, top2; nats for cross_entropy."""
+    """Per-object values of every metric: f_l, f_m and top2 in [0, 1] (0/1 unless the
+    prediction ties classes for the top: then the expected credit); nats for cross_entropy."""
     t = _truth(truth)
     p = _pred(pred, len(t))
     modes = human_modes(t)

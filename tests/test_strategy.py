@@ -156,6 +156,10 @@ def test_save_load_and_hash_check(tmp_path, fitted, data):
     assert meta["note"] == "test"
     with pytest.raises(ValueError, match="data_hash"):  # the readable file may not contradict the model
         fitted.save(tmp_path / "other.pt", {"data_hash": "made up"})
+    before = path.read_bytes()
+    with pytest.raises(ValueError, match="data_hash"):
+        fitted.save(path, {"data_hash": "made up"})
+    assert not (tmp_path / "other.pt").exists() and path.read_bytes() == before  # refused before writing
     loaded = GraspStrategyNet.load(path, expected_hash=data.hash)
     np.testing.assert_array_equal(loaded.predict_proba(data.encoded), fitted.predict_proba(data.encoded))
     assert loaded.config == fitted.config

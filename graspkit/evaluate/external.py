@@ -70,8 +70,9 @@ class External:
 
 def external_table3(model: Factory | Grid, data: TrainingSet, *, exclude_similar: bool = False,
                     seed: int = 0, k_inner: int = 4, criterion: str = "f_l+f_m") -> External:
-    """Train on every labelled object except the paper's Table III ones (and, with
-    ``exclude_similar``, except objects of the same kind), then predict the Table III objects."""
+    """Train on every labelled object except the paper's Table III ones, the objects with a
+    target's very features (its twin group) and, with ``exclude_similar``, objects of the same
+    kind; then predict the Table III objects. `External.excluded` lists the left-out non-targets."""
     targets = data.table3
     if not targets.any():
         raise ValueError("the training set has no paper Table III objects")

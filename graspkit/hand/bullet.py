@@ -71,7 +71,8 @@ class BulletHand:
             idx.append(self.joint_index[dip])
             val.append(float(dip_angle(current[pip_channel])))
             scales.append(scale[pip_channel])
-        forces = [s * EFFORT_NM["thumb" if i < 2 else "finger"] for i, s in enumerate(scales)]
+        limits = self.force_limits()
+        forces = [s * limits[j] for j, s in zip(idx, scales)]
         if max_velocity_rad_s is None:
             p.setJointMotorControlArray(self.body_id, idx, p.POSITION_CONTROL, targetPositions=val, forces=forces,
                                         physicsClientId=self.client_id)

@@ -22,6 +22,7 @@ from .ik import DistanceTask, PointTask, solve
 from .kinematics import fk
 from .model import FINGERS, JOINT_NAMES, LOWER_RAD, N_JOINTS, UPPER_RAD, HandError, angles_to_servo
 from .presets import class_preset
+from .presets import object_dims_cm as checked_dims_cm
 from .vf import d_vf_mm, finger_alpha, vf_model
 
 DEFAULT_STEPS = 20
@@ -93,16 +94,6 @@ class Trajectory:
         }
 
 
-def _check_dims(dims_cm) -> tuple[float, float, float]:
-    try:
-        dims = tuple(float(v) for v in dims_cm)
-    except (TypeError, ValueError):
-        raise HandError(f"object dimensions must be three numbers (a, b, c) in cm, got {dims_cm!r}") from None
-    if len(dims) != 3 or not all(np.isfinite(dims)) or min(dims) <= 0:
-        raise HandError(f"object dimensions must be three positive numbers (a, b, c) in cm, got {dims_cm!r}")
-    return dims  # type: ignore[return-value]
-
-
 def _past_contact(preset, start: np.ndarray, contact: np.ndarray, d_target: float, squeeze_mm: float) -> np.ndarray:
     """The contact shape continued along start -> contact until d_vf reaches ``d_target``
     (at least a little, so that every moving joint presses; at most 30 % further)."""
@@ -129,7 +120,7 @@ def plan_closure(grasp_class: str, object_dims_cm, steps: int = DEFAULT_STEPS, *
     the class's closure, or a head-on finish the class cannot take.
     """
     preset = class_preset(grasp_class)
-    dims = _check_dims(object_dims_cm)
+    dims = checked_dims_cm(object_dims_cm)
     if not isinstance(steps, (int, np.integer, float)) or isinstance(steps, bool) or not np.isfinite(steps) \
             or int(steps) != steps or steps < 2:
         raise HandError(f"steps must be an integer >= 2, got {steps!r}")

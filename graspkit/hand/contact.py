@@ -156,6 +156,8 @@ def close_on(obj: Primitive, start_rad, close_rad, *, steps: int = 60, hand: Han
             joints = [j for j in free if moved[j][0] == c]
             q[joints] = q_prev[joints]
             blocked[joints] = True
+            if np.any(sd[c] < floor_self[c]):
+                self_blocked.add(FINGERS[c])
     od, _ = clearance(q)
     per_finger = od.min(axis=-1)
     return ContactClosure(q, tuple(bool(v <= TOUCH_MM) for v in per_finger),

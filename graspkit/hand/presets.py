@@ -112,7 +112,7 @@ class ClassPreset:
         canonical objects: a cylinder's b = c, a sphere's a = b = c)."""
         a = dict(zip("abc", object_dims_cm(dims_cm, allow_missing=True)))
         vals = [a[d] for d in self.dimension]
-        if any(v is None or not np.isfinite(v) or v <= 0 for v in vals):
+        if any(v is None or np.isnan(v) for v in vals):  # object_dims_cm refused any other bad value
             raise HandError(f"class {self.grasp_class} closes across {self.dimension}: need positive "
                             f"{', '.join(self.dimension)} dimensions, got a, b, c = {tuple(dims_cm)} cm")
         return 10.0 * float(np.mean(vals))

@@ -242,15 +242,16 @@ class GraspStrategyNet:
     def save(self, path: str | Path, metadata: dict[str, Any] | None = None) -> Path:
         """Write the model (``.pt``) and a readable ``.json`` beside it; return the .pt path."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        torch.save(self.state(), path)
         meta = {"model": path.name, "format": FORMAT_VERSION, "config": asdict(self.config),
                 "data_hash": self.data_hash_, "n_train": self.n_train_, "classes": list(CLASSES),
                 "torch": torch.__version__}
         clash = sorted(set(metadata or {}) & set(meta))
-        if clash:  # the readable file must not contradict the model it describes
+        if clash:  # the readable file must not contradict the model it describes; refused before
+            # anything is written, so that a refused call leaves the old .pt and .json a pair
             raise ValueError(f"metadata may not set {', '.join(clash)}: the model's own fields")
         meta.update(metadata or {})
+        path.parent.mkdir(parents=True, exist_ok=True)
+        torch.save(self.state(), path)
         path.with_suffix(".json").write_text(json.dumps(meta, indent=2, default=str) + "\n")
         return path
 
