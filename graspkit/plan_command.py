@@ -70,7 +70,7 @@ def _writable_file(path: str, what: str) -> None:
     parent = target.parent
     if parent.exists() and not parent.is_dir():
         raise GraspkitError(f"{what} {path}: {parent} is not a directory")
-    created = [d for d in (parent, *parent.parents) if not d.exists()]  # deepest first
+    created = _missing_dirs(target)
     try:
         parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -89,6 +89,11 @@ def _writable_file(path: str, what: str) -> None:
             except OSError:
                 pass
         _remove_dirs(created)
+
+
+def _missing_dirs(path: Path) -> list[Path]:
+    """The directories above ``path`` that do not exist yet, deepest first."""
+    return [d for d in (path.parent, *path.parent.parents) if not d.exists()]
 
 
 def _remove_dirs(dirs) -> None:
@@ -148,13 +153,12 @@ def run(args: argparse.Namespace) -> int:
                 angles = class_preset(result.grasp_class).pose(0.0)
                 print(f"graspkit plan: --preview {args.preview}: no closure to show; the hand is drawn open "
                       f"in {result.grasp_class}'s pre-shape", file=sys.stderr)
-            parent = Path(args.preview).parent
-            created = [d for d in (parent, *parent.parents) if not d.exists()]  # deepest first
+            created = _missing_dirs(Path(args.preview))
             try:
                 viz.export_html(args.preview, angles, grasp_class=result.grasp_class, dims_cm=result.hand_dims_cm)
             except (OSError, GraspkitError) as exc:
                 _remove_dirs(created)  # a failed preview leaves nothing behind
-                detail = exc.strerror or exc if isinstance(exc, OSError) else exc
+                detail = (exc.strerror or exc) if isinstance(exc, OSError) else exc
                 raise GraspkitError(f"--preview {args.preview}: {detail}") from None
             finally:
                 viz.shutdown()
